@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.10)
+project(explorer_core)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+# catkin_package(DEPENDS) reads <name>_LIBRARIES; OpenCV's config names them OpenCV_LIBS.
+set(OpenCV_LIBRARIES ${OpenCV_LIBS})
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  DEPENDS OpenCV
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+
+add_library(${PROJECT_NAME}
+  src/grid.cpp
+  src/inflation.cpp
+  src/map_io.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBS} yaml-cpp)
+
+install(TARGETS ${PROJECT_NAME}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(t grid ray_casting inflation map_io)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_link_libraries(test_${t} ${PROJECT_NAME})
+  endforeach()
+endif()

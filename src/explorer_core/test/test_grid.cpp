@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include "explorer_core/grid.h"
+
+using explorer_core::Cell;
+using explorer_core::GridGeometry;
+using explorer_core::OccupancyGrid;
+using explorer_core::OccupancyThresholds;
+
+namespace
+{
+GridGeometry makeGeometry()
+{
+  GridGeometry g;
+  g.width = 10;
+  g.height = 5;
+  g.resolution = 0.5;
+  g.origin_x = -1.0;
+  g.origin_y = 2.0;
+  return g;
+}
+}  // namespace
+
+TEST(GridGeometry, WorldToCellAndBack)
+{
+  const GridGeometry g = makeGeometry();
+  const Cell c = g.worldToCell(-1.0, 2.0);
+  EXPECT_EQ(c, (Cell{0, 0}));
+  EXPECT_EQ(g.worldToCell(-0.51, 2.49), (Cell{0, 0}));
+  EXPECT_EQ(g.worldToCell(-0.5, 2.5), (Cell{1, 1}));
+  EXPECT_EQ(g.worldToCell(-1.01, 2.0), (Cell{-1, 0}));
+  EXPECT_NEAR(g.cellCenterX(3), 0.75, 1e-12);
+  EXPECT_NEAR(g.cellCenterY(4), 4.25, 1e-12);
+  for (int x = 0; x < g.width; ++x)
+    for (int y = 0; y < g.height; ++y)
+      EXPECT_EQ(g.worldToCell(g.cellCenterX(x), g.cellCenterY(y)), (Cell{x, y}));
+}
+
+TEST(GridGeometry, BoundsAndIndex)
+{
+  const GridGeometry g = makeGeometry();
+  EXPECT_TRUE(g.contains(0, 0));
+  EXPECT_TRUE(g.contains(9, 4));
+  EXPECT_FALSE(g.contains(10, 0));
+  EXPECT_FALSE(g.contains(0, 5));
+  EXPECT_FALSE(g.contains(-1, 0));
+  EXPECT_FALSE(g.containsWorld(std::nan(""), 2.0));
+  EXPECT_TRUE(g.containsWorld(3.99, 4.49));
+  EXPECT_FALSE(g.containsWorld(4.0, 4.49));
+  EXPECT_EQ(g.index(3, 2), 23u);
+  EXPECT_EQ(g.cellOf(23), (Cell{3, 2}));
+  EXPECT_EQ(g.size(), 50u);
+}
+
+TEST(OccupancyGrid, ValidityNamesTheProblem)
+{
+  OccupancyGrid grid(makeGeometry(), explorer_core::kUnknown);
+  std::string why;
+  EXPECT_TRUE(grid.valid(&why)) << why;
+  grid.data.pop_back();
+  EXPECT_FALSE(grid.valid(&why));
+  EXPECT_NE(why.find("49"), std::string::npos) << why;
+  grid = OccupancyGrid(makeGeometry(), 0);
+  grid.geometry.resolution = 0.0;
+  EXPECT_FALSE(grid.valid(&why));
+  EXPECT_NE(why.find("resolution"), std::string::npos) << why;
+}
+
+TEST(OccupancyThresholds, ClassifiesProbabilisticValues)
+{
+  OccupancyThresholds t;  // free <= 25, occupied >= 65
+  EXPECT_TRUE(t.isFree(0));
+  EXPECT_TRUE(t.isFree(12));
+  EXPECT_FALSE(t.isFree(-1));
+  EXPECT_TRUE(t.isUnknown(-1));
+  EXPECT_TRUE(t.isUnknown(50));
+  EXPECT_TRUE(t.isOccupied(80));
+  EXPECT_TRUE(t.isOccupied(100));
+  EXPECT_TRUE(t.valid());
+  t.free_max = 70;
+  std::string why;
+  EXPECT_FALSE(t.valid(&why));
+  EXPECT_NE(why.find("70"), std::string::npos);
+}
+
+TEST(Types, NormalizeAngle)
+{
+  EXPECT_NEAR(explorer_core::normalizeAngle(0.0), 0.0, 1e-12);
+  EXPECT_NEAR(explorer_core::normalizeAngle(3 * M_PI / 2), -M_PI / 2, 1e-12);
+  EXPECT_NEAR(explorer_core::normalizeAngle(-3 * M_PI / 2), M_PI / 2, 1e-12);
+  EXPECT_NEAR(explorer_core::normalizeAngle(7.0), 7.0 - 2 * M_PI, 1e-12);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,7 @@
+# Hall: large open hall with pillars, 40 tables and 60 pieces of small clutter (40 x 30 m).
+image: hall.pgm
+resolution: 0.05
+origin: [-0.50, -0.50, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Runs the scripted-drive mapping job: simulator + mapper + waypoint driver, headless.
+
+Starts `roslaunch explorer_bringup scripted_mapping.launch` on the given master port, prints the
+known area every few seconds, saves the map through the mapper's save service when the driver is
+done, and writes summary.yaml with the agreement of the map with the world's ground truth.
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import rospy
+import yaml
+from explorer_msgs.srv import SaveMap
+from nav_msgs.msg import OccupancyGrid
+from std_msgs.msg import Bool
+
+
+def load_truth(world_yaml):
+    """The world as a trinary grid (-1/0/100), row 0 at the origin, as map_server loads it."""
+    meta = yaml.safe_load(open(world_yaml))
+    image = os.path.join(os.path.dirname(world_yaml), meta["image"])
+    import matplotlib.image as mpimg
+    img = mpimg.imread(image)
+    if img.dtype != np.uint8:
+        img = np.round(img * 255).astype(np.uint8)
+    if img.ndim == 3:
+        img = img[..., :3].mean(axis=2)
+    occ = (255.0 - img) / 255.0 if not meta.get("negate", 0) else img / 255.0
+    grid = np.full(occ.shape, -1, dtype=np.int8)
+    grid[occ > meta["occupied_thresh"]] = 100
+    grid[occ < meta["free_thresh"]] = 0
+    return np.flipud(grid), meta["resolution"], meta["origin"]
+
+
+def agreement(msg, truth, res, origin):
+    """Fraction of cells known in both our map and the truth on which they agree (free/occupied)."""
+    ours = np.array(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width)
+    # Our cell centres in the truth's grid (same resolution, origins on the same lattice or not).
+    ys, xs = np.nonzero(ours >= 0)
+    wx = msg.info.origin.position.x + (xs + 0.5) * msg.info.resolution
+    wy = msg.info.origin.position.y + (ys + 0.5) * msg.info.resolution
+    tx = np.floor((wx - origin[0]) / res).astype(int)
+    ty = np.floor((wy - origin[1]) / res).astype(int)
+    inside = (tx >= 0) & (ty >= 0) & (tx < truth.shape[1]) & (ty < truth.shape[0])
+    o = ours[ys[inside], xs[inside]]
+    t = truth[ty[inside], tx[inside]]
+    both = t >= 0
+    if not np.any(both):
+        return 0.0, 0
+    agree = np.count_nonzero((o[both] >= 65) == (t[both] == 100))
+    return agree / np.count_nonzero(both), int(np.count_nonzero(both))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--port", required=True)
+    ap.add_argument("--world", required=True)
+    ap.add_argument("--route", required=True)
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit [s]")
+    a = ap.parse_args()
+
+    log = open(os.path.join(a.results, "roslaunch.log"), "w")
+    launch = subprocess.Popen(
+        ["roslaunch", "-p", a.port, "explorer_bringup", "scripted_mapping.launch", "world:=" + a.world,
+         "route:=" + a.route, "results_dir:=" + a.results],
+        stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
+    status = 1
+    try:
+        rospy.init_node("explorer_demo", anonymous=True, disable_signals=True)
+        state = {"done": False, "map": None}
+        rospy.Subscriber("/driver/done", Bool, lambda m: state.update(done=m.data))
+        rospy.Subscriber("/map", OccupancyGrid, lambda m: state.update(map=m), queue_size=1)
+        start = time.time()
+        last_print = 0.0
+        while not state["done"]:
+            if launch.poll() is not None:
+                print("[explorer] roslaunch ended early (log: %s)" % log.name, file=sys.stderr)
+                return 1
+            if time.time() - start > a.timeout:
+                print("[explorer] scripted drive not done after %.0f s of wall time" % a.timeout, file=sys.stderr)
+                break
+            if time.time() - last_print > 5.0 and state["map"] is not None:
+                m = state["map"]
+                known = np.count_nonzero(np.array(m.data) >= 0) * m.info.resolution ** 2
+                t = rospy.get_time()
+                print("[explorer] sim time %6.1f s: %7.1f m2 known" % (t, known))
+                last_print = time.time()
+            time.sleep(0.2)
+        rospy.wait_for_service("/mapping/save_map", timeout=10.0)
+        base = os.path.join(a.results, "map")
+        reply = rospy.ServiceProxy("/mapping/save_map", SaveMap)(path=base)
+        if not reply.success:
+            print("[explorer] saving the map failed: %s" % reply.message, file=sys.stderr)
+            return 1
+        truth, res, origin = load_truth(a.world)
+        time.sleep(1.0)
+        frac, cells = agreement(state["map"], truth, res, origin)
+        known = np.count_nonzero(np.array(state["map"].data) >= 0) * state["map"].info.resolution ** 2
+        summary = {"world": a.world, "outcome": "route_done" if state["done"] else "timeout",
+                   "sim_time_s": round(rospy.get_time(), 2), "known_m2": round(float(known), 2),
+                   "agreement_with_ground_truth": round(float(frac), 4), "cells_compared": cells}
+        with open(os.path.join(a.results, "summary.yaml"), "w") as f:
+            yaml.safe_dump(summary, f, sort_keys=False)
+        print("[explorer] %s: %.1f m2 known, %.2f %% of cells agree with the ground truth" %
+              (summary["outcome"], known, 100 * frac))
+        print("[explorer] results: %s (map.pgm, map.yaml, summary.yaml, roslaunch.log)" % a.results)
+        status = 0 if state["done"] else 1
+    finally:
+        os.killpg(os.getpgid(launch.pid), signal.SIGINT)
+        try:
+            launch.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(os.getpgid(launch.pid), signal.SIGKILL)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,155 @@
+// The exploration loop as a ROS-free state machine: select a frontier, drive to it, watch progress,
+// blacklist what fails, finish when nothing reachable is left (frontier-based exploration,
+// Yamauchi 1997; goals and costs come from explorer_frontiers, paths from explorer_planner).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "explorer_core/types.h"
+
+namespace explorer
+{
+/// Loop states; the values are those of explorer_msgs/ExplorationStatus.
+enum class LoopState : uint8_t
+{
+  kWaiting = 0,    ///< for the map and the robot pose
+  kSelecting = 1,  ///< asking for the best frontier
+  kPlanning = 2,   ///< goal sent, no path being followed yet
+  kFollowing = 3,
+  kRecovering = 4,
+  kPaused = 5,
+  kComplete = 6,
+  kFailed = 7,
+  kStopped = 8
+};
+
+/// Typed outcomes (never only log text).
+enum class Outcome
+{
+  kRunning,
+  kComplete,        ///< no reachable frontier left
+  kAllBlacklisted,  ///< frontiers remain, but every one of them failed recently
+  kNoFrontiers,     ///< the very first map has no frontier at all
+  kPlannerFailed,   ///< the last goal could not be planned
+  kBlocked,         ///< the last goal was blocked on the way
+  kNoProgress,      ///< the last goal saw no progress within the timeout
+  kMaxTime,
+  kStopped
+};
+
+const char* toString(LoopState s);
+const char* toString(Outcome o);
+
+/// A frontier as the loop sees it: where to go and how good it is (lower cost is better).
+struct FrontierGoal
+{
+  explorer_core::Pose2D viewpoint;  ///< map frame
+  double cost{0.0};
+};
+
+/// What the navigation (planner + controller) says about the current goal.
+enum class GoalStatus
+{
+  kNone,       ///< no goal sent
+  kActive,     ///< planning or driving
+  kSucceeded,
+  kPlanFailed,  ///< no path (goal invalid, no solution)
+  kBlocked,     ///< stopped by an obstacle, or aborted on the way
+};
+
+struct LoopParams
+{
+  double blacklist_radius{0.6};        ///< [m] around a failed goal
+  double blacklist_duration{180.0};    ///< [s]; 0 = for ever
+  double progress_timeout{25.0};       ///< [s] without approaching the goal by min_progress -> give up on it
+  double min_progress{0.25};           ///< [m]
+  double frontier_match_radius{0.75};  ///< [m]: the current goal's frontier still exists if one lies this close
+  double switch_margin{1.0};           ///< cost units a new frontier must beat the current one by
+  double min_switch_interval{5.0};     ///< [s] between voluntary goal switches
+  double max_time{0.0};                ///< [s] of exploration; 0 = no limit
+  int max_consecutive_failures{12};    ///< then end with the last failure's outcome
+
+  bool validate(std::string* why) const;
+};
+
+/// Everything the loop looks at in one step.
+struct LoopInputs
+{
+  double now{0.0};  ///< [s]
+  bool map_ready{false};
+  std::optional<explorer_core::Pose2D> pose;  ///< robot in the map frame
+  /// Ranked frontiers (best first), reachable and not blacklisted; nullopt when none arrived yet.
+  std::optional<std::vector<FrontierGoal>> frontiers;
+  GoalStatus goal_status{GoalStatus::kNone};
+};
+
+/// What the loop asks its wrapper to do after a step.
+struct LoopCommand
+{
+  std::optional<explorer_core::Pose2D> send_goal;  ///< replaces any current goal
+  bool cancel_goal{false};
+  /// Goals to exclude from selection (viewpoint, radius and duration from the params).
+  std::vector<explorer_core::Pose2D> blacklist;
+  /// Succeeded near here: blacklisted goals within blacklist_radius may be tried again.
+  std::optional<explorer_core::Pose2D> clear_blacklist_near;
+  bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
+};
+
+class ExplorationLoop
+{
+public:
+  explicit ExplorationLoop(const LoopParams& params);
+
+  /// One step of the state machine; call it on every new input (a few Hz is plenty).
+  LoopCommand step(const LoopInputs& in);
+
+  void pause();
+  void resume();
+  void stop();
+  /// Starts over (after stop or completion); the blacklist record is cleared.
+  void restart();
+
+  LoopState state() const { return state_; }
+  Outcome outcome() const { return outcome_; }
+  std::optional<explorer_core::Pose2D> goal() const { return goal_; }
+  unsigned failures() const { return failures_; }
+  unsigned goalsSent() const { return goals_sent_; }
+  unsigned switches() const { return switches_; }
+  /// Blacklist entries the loop made that have not expired at `now`.
+  std::size_t activeBlacklist(double now) const;
+
+private:
+  struct Blacklisted
+  {
+    explorer_core::Pose2D where;
+    double until;
+  };
+
+  LoopCommand selectGoal(const LoopInputs& in, LoopCommand cmd);
+  LoopCommand failGoal(const LoopInputs& in, Outcome why);
+  bool frontierStillThere(const std::vector<FrontierGoal>& frontiers) const;
+  void finish(LoopState s, Outcome o, LoopCommand& cmd);
+
+  LoopParams params_;
+  LoopState state_{LoopState::kWaiting};
+  LoopState state_before_pause_{LoopState::kWaiting};
+  Outcome outcome_{Outcome::kRunning};
+  std::optional<explorer_core::Pose2D> goal_;
+  double goal_cost_{0.0};
+  double goal_sent_at_{0.0};
+  double best_distance_{0.0};
+  double best_distance_at_{0.0};
+  double last_switch_at_{-1e9};
+  double started_at_{-1.0};
+  unsigned failures_{0};
+  unsigned consecutive_failures_{0};
+  unsigned goals_sent_{0};
+  unsigned switches_{0};
+  bool ever_had_frontiers_{false};
+  std::vector<Blacklisted> blacklist_;
+};
+
+}  // namespace explorer

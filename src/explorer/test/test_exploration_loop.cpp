@@ -1,0 +1,236 @@
+#include <gtest/gtest.h>
+
+#include "explorer/exploration_loop.h"
+
+using explorer::ExplorationLoop;
+using explorer::FrontierGoal;
+using explorer::GoalStatus;
+using explorer::LoopCommand;
+using explorer::LoopInputs;
+using explorer::LoopParams;
+using explorer::LoopState;
+using explorer::Outcome;
+using explorer_core::Pose2D;
+
+namespace
+{
+LoopInputs ready(double now, std::vector<FrontierGoal> frontiers, GoalStatus status = GoalStatus::kNone,
+                 Pose2D pose = Pose2D{0, 0, 0})
+{
+  LoopInputs in;
+  in.now = now;
+  in.map_ready = true;
+  in.pose = pose;
+  in.frontiers = std::move(frontiers);
+  in.goal_status = status;
+  return in;
+}
+
+const FrontierGoal kA{Pose2D{3, 0, 0}, 3.0};
+const FrontierGoal kB{Pose2D{0, 5, 0}, 5.0};
+const FrontierGoal kC{Pose2D{-8, 0, 0}, 8.0};
+}  // namespace
+
+TEST(ExplorationLoop, WaitsForMapPoseAndFrontiersThenSendsTheBestGoal)
+{
+  ExplorationLoop loop{LoopParams{}};
+  LoopInputs in;
+  in.now = 0.0;
+  EXPECT_FALSE(loop.step(in).send_goal);
+  EXPECT_EQ(loop.state(), LoopState::kWaiting);
+  in.map_ready = true;
+  in.pose = Pose2D{};
+  EXPECT_FALSE(loop.step(in).send_goal);  // no frontiers yet
+  EXPECT_EQ(loop.state(), LoopState::kSelecting);
+  const auto cmd = loop.step(ready(1.0, {kA, kB}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.0);
+  EXPECT_EQ(loop.state(), LoopState::kPlanning);
+  loop.step(ready(1.5, {kA, kB}, GoalStatus::kActive, Pose2D{0.5, 0, 0}));
+  EXPECT_EQ(loop.state(), LoopState::kFollowing);
+}
+
+TEST(ExplorationLoop, SuccessClearsTheBlacklistNearbyAndTakesTheNextFrontier)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  const auto cmd = loop.step(ready(5.0, {kB, kC}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
+  ASSERT_TRUE(cmd.clear_blacklist_near);
+  EXPECT_DOUBLE_EQ(cmd.clear_blacklist_near->x, 3.0);
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(loop.goalsSent(), 2u);
+}
+
+TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  // The frontier node still ranks A first (it does not know yet): the loop must skip it itself.
+  const auto cmd = loop.step(ready(1.0, {kA, kB}, GoalStatus::kPlanFailed));
+  ASSERT_EQ(cmd.blacklist.size(), 1u);
+  EXPECT_DOUBLE_EQ(cmd.blacklist[0].x, 3.0);
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(loop.failures(), 1u);
+  EXPECT_EQ(loop.activeBlacklist(1.0), 1u);
+  EXPECT_EQ(loop.activeBlacklist(1.0 + LoopParams{}.blacklist_duration + 1.0), 0u);
+}
+
+TEST(ExplorationLoop, EndsWithAllBlacklistedWhenOnlyFailedFrontiersRemain)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA}));
+  const auto cmd = loop.step(ready(1.0, {kA}, GoalStatus::kBlocked));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.state(), LoopState::kComplete);
+  EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
+}
+
+TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
+{
+  LoopParams p;
+  p.max_consecutive_failures = 2;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB, kC}));
+  loop.step(ready(1.0, {kA, kB, kC}, GoalStatus::kPlanFailed));
+  const auto cmd = loop.step(ready(2.0, {kA, kB, kC}, GoalStatus::kPlanFailed));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.state(), LoopState::kFailed);
+  EXPECT_EQ(loop.outcome(), Outcome::kPlannerFailed);
+}
+
+TEST(ExplorationLoop, NoProgressWithinTheTimeoutGivesUpOnTheGoal)
+{
+  LoopParams p;
+  p.progress_timeout = 10.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB}));
+  // Approaching: fine.
+  for (int i = 1; i <= 5; ++i)
+    EXPECT_TRUE(loop.step(ready(i, {kA, kB}, GoalStatus::kActive, Pose2D{0.4 * i, 0, 0})).blacklist.empty());
+  // Stuck at x = 2 (1 m short) from t = 5 on.
+  LoopCommand last;
+  double t = 5.0;
+  while (t < 20.0 && last.blacklist.empty())
+  {
+    t += 0.5;
+    last = loop.step(ready(t, {kA, kB}, GoalStatus::kActive, Pose2D{2.0, 0, 0}));
+  }
+  ASSERT_EQ(last.blacklist.size(), 1u);
+  EXPECT_GT(t, 15.0 - 1e-9);
+  EXPECT_LT(t, 16.0 + 1e-9);
+  ASSERT_TRUE(last.send_goal);
+  EXPECT_DOUBLE_EQ(last.send_goal->y, 5.0);
+}
+
+TEST(ExplorationLoop, VanishedFrontierMeansANewGoalWithoutBlame)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  const auto cmd = loop.step(ready(2.0, {kB, kC}, GoalStatus::kActive, Pose2D{1, 0, 0}));
+  EXPECT_TRUE(cmd.blacklist.empty());
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(loop.failures(), 0u);
+}
+
+TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
+{
+  LoopParams p;
+  p.switch_margin = 1.0;
+  p.min_switch_interval = 5.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB}));
+  // A near-equal newcomer (2.5 vs 3.0): keep A.
+  const FrontierGoal close_call{Pose2D{0, -2.5, 0}, 2.5};
+  EXPECT_FALSE(loop.step(ready(1.0, {close_call, kA}, GoalStatus::kActive, Pose2D{0.5, 0, 0})).send_goal);
+  // A much better one (0.5 vs 3.0): switch.
+  const FrontierGoal much_better{Pose2D{0, -0.5, 0}, 0.5};
+  const auto cmd = loop.step(ready(6.0, {much_better, kA}, GoalStatus::kActive, Pose2D{1.0, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, -0.5);
+  EXPECT_EQ(loop.switches(), 1u);
+  // And not straight back within the interval, even if A looks much better again.
+  const FrontierGoal a_better{Pose2D{3, 0, 0}, -5.0};
+  EXPECT_FALSE(loop.step(ready(7.0, {a_better, much_better}, GoalStatus::kActive, Pose2D{1, -0.2, 0})).send_goal);
+}
+
+TEST(ExplorationLoop, CompletionOutcomes)
+{
+  {
+    ExplorationLoop loop{LoopParams{}};
+    const auto cmd = loop.step(ready(0.0, {}));
+    EXPECT_TRUE(cmd.finished);
+    EXPECT_EQ(loop.outcome(), Outcome::kNoFrontiers);
+    EXPECT_EQ(loop.state(), LoopState::kComplete);
+  }
+  {
+    ExplorationLoop loop{LoopParams{}};
+    loop.step(ready(0.0, {kA}));
+    const auto cmd = loop.step(ready(9.0, {}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
+    EXPECT_TRUE(cmd.finished);
+    EXPECT_EQ(loop.outcome(), Outcome::kComplete);
+    EXPECT_FALSE(loop.step(ready(10.0, {kB})).send_goal);  // finished stays finished
+  }
+}
+
+TEST(ExplorationLoop, MaxTimeStopsAndCancels)
+{
+  LoopParams p;
+  p.max_time = 100.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(10.0, {kA}));
+  EXPECT_FALSE(loop.step(ready(109.0, {kA}, GoalStatus::kActive, Pose2D{2.9, 0, 0})).finished);
+  const auto cmd = loop.step(ready(110.0, {kA}, GoalStatus::kActive, Pose2D{2.9, 0, 0}));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_TRUE(cmd.cancel_goal);
+  EXPECT_EQ(loop.state(), LoopState::kStopped);
+  EXPECT_EQ(loop.outcome(), Outcome::kMaxTime);
+}
+
+TEST(ExplorationLoop, PauseResumeStopRestart)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  loop.pause();
+  EXPECT_EQ(loop.state(), LoopState::kPaused);
+  EXPECT_FALSE(loop.step(ready(1.0, {kB}, GoalStatus::kActive)).send_goal);
+  loop.resume();
+  const auto cmd = loop.step(ready(2.0, {kB}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  loop.stop();
+  EXPECT_EQ(loop.state(), LoopState::kStopped);
+  EXPECT_EQ(loop.outcome(), Outcome::kStopped);
+  EXPECT_FALSE(loop.step(ready(3.0, {kA})).send_goal);
+  loop.restart();
+  EXPECT_TRUE(loop.step(ready(4.0, {kA})).send_goal);
+}
+
+TEST(ExplorationLoop, KeepsItsGoalWhenThePoseIsBrieflyMissing)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA}));
+  LoopInputs no_pose = ready(1.0, {kA}, GoalStatus::kActive);
+  no_pose.pose.reset();
+  const auto cmd = loop.step(no_pose);
+  EXPECT_FALSE(cmd.cancel_goal);
+  EXPECT_TRUE(loop.goal());
+}
+
+TEST(LoopParams, ValidationNamesTheValue)
+{
+  LoopParams p;
+  std::string why;
+  EXPECT_TRUE(p.validate(&why)) << why;
+  p.progress_timeout = -1.0;
+  EXPECT_FALSE(p.validate(&why));
+  EXPECT_NE(why.find("progress_timeout -1"), std::string::npos) << why;
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

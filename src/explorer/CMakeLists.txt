@@ -5,29 +5,37 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS explorer_core)
+set(CATKIN_DEPS explorer_core explorer_msgs explorer_ros actionlib geometry_msgs move_base_msgs nav_msgs nodelet
+    pluginlib roscpp std_msgs std_srvs tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES explorer_loop
-  CATKIN_DEPENDS explorer_core
+  LIBRARIES explorer_loop explorer_nodelet
+  CATKIN_DEPENDS ${CATKIN_DEPS}
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: the state machine and the report.
+# ROS-free core: the state machine, the bounding polygon and the run report.
 add_library(explorer_loop src/exploration_loop.cpp src/exploration_report.cpp)
 target_link_libraries(explorer_loop ${catkin_LIBRARIES})
 
-install(TARGETS explorer_loop
+add_library(explorer_nodelet src/exploration_nodelet.cpp)
+target_link_libraries(explorer_nodelet explorer_loop ${catkin_LIBRARIES})
+add_dependencies(explorer_nodelet ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS scripts/plot_results.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS explorer_loop explorer_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t exploration_loop exploration_report)
+  foreach(t exploration_loop exploration_report polygon)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} explorer_loop)
   endforeach()

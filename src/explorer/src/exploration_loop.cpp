@@ -196,6 +196,7 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
 LoopCommand ExplorationLoop::failGoal(const LoopInputs& in, Outcome why)
 {
   LoopCommand cmd;
+  last_failure_ = why;
   ++failures_;
   ++consecutive_failures_;
   const double until =

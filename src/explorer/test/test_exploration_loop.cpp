@@ -73,6 +73,7 @@ TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
   EXPECT_EQ(loop.failures(), 1u);
+  EXPECT_EQ(loop.lastFailure(), Outcome::kPlannerFailed);
   EXPECT_EQ(loop.activeBlacklist(1.0), 1u);
   EXPECT_EQ(loop.activeBlacklist(1.0 + LoopParams{}.blacklist_duration + 1.0), 0u);
 }

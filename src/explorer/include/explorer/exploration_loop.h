@@ -114,6 +114,8 @@ public:
 
   LoopState state() const { return state_; }
   Outcome outcome() const { return outcome_; }
+  /// Why the most recent goal was given up (kRunning when none was).
+  Outcome lastFailure() const { return last_failure_; }
   std::optional<explorer_core::Pose2D> goal() const { return goal_; }
   unsigned failures() const { return failures_; }
   unsigned goalsSent() const { return goals_sent_; }
@@ -137,6 +139,7 @@ private:
   LoopState state_{LoopState::kWaiting};
   LoopState state_before_pause_{LoopState::kWaiting};
   Outcome outcome_{Outcome::kRunning};
+  Outcome last_failure_{Outcome::kRunning};
   std::optional<explorer_core::Pose2D> goal_;
   double goal_cost_{0.0};
   double goal_sent_at_{0.0};

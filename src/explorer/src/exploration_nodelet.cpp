@@ -1,0 +1,526 @@
+// ROS interface of the exploration loop: frontiers in, move_base goals out, status and results.
+#include <actionlib/client/simple_action_client.h>
+#include <explorer_msgs/BlacklistGoal.h>
+#include <explorer_msgs/ContactEvent.h>
+#include <explorer_msgs/ExplorationStatus.h>
+#include <explorer_msgs/FrontierArray.h>
+#include <explorer_msgs/PlannerStats.h>
+#include <geometry_msgs/PointStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_msgs/UInt32.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/Marker.h>
+
+#include <memory>
+#include <mutex>
+#include <sys/stat.h>
+
+#include "explorer/exploration_loop.h"
+#include "explorer/exploration_report.h"
+#include "explorer/polygon.h"
+#include "explorer_core/map_io.h"
+#include "explorer_ros/conversions.h"
+#include "explorer_ros/tf_pose.h"
+
+namespace explorer
+{
+namespace
+{
+using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
+bool makeDirectories(const std::string& dir)
+{
+  std::string partial;
+  for (std::size_t i = 0; i <= dir.size(); ++i)
+    if (i == dir.size() || dir[i] == '/')
+    {
+      partial = dir.substr(0, i);
+      if (!partial.empty())
+        ::mkdir(partial.c_str(), 0755);
+    }
+  struct stat st;
+  return ::stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+}  // namespace
+
+class ExplorationNodelet : public nodelet::Nodelet
+{
+public:
+  ~ExplorationNodelet() override
+  {
+    timer_.stop();
+    status_timer_.stop();
+  }
+
+private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    if (!loadParams(pnh))
+      return;
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_);
+    move_base_ = std::make_unique<MoveBaseClient>(nh, "move_base", false);
+
+    status_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("status", 10);
+    done_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("done", 1, true);
+    boundary_pub_ = pnh.advertise<visualization_msgs::Marker>("boundary", 1, true);
+    map_sub_ = nh.subscribe("map", 1, &ExplorationNodelet::onMap, this);
+    frontier_sub_ = nh.subscribe("frontiers", 1, &ExplorationNodelet::onFrontiers, this);
+    stats_sub_ = nh.subscribe("planner/stats", 10, &ExplorationNodelet::onPlannerStats, this);
+    contacts_sub_ = nh.subscribe("contact_count", 10, &ExplorationNodelet::onContacts, this);
+    clicked_sub_ = nh.subscribe("clicked_point", 10, &ExplorationNodelet::onClickedPoint, this);
+    blacklist_client_ = nh.serviceClient<explorer_msgs::BlacklistGoal>("frontiers/blacklist");
+    services_.push_back(pnh.advertiseService("start", &ExplorationNodelet::onStart, this));
+    services_.push_back(pnh.advertiseService("stop", &ExplorationNodelet::onStop, this));
+    services_.push_back(pnh.advertiseService("pause", &ExplorationNodelet::onPause, this));
+    services_.push_back(pnh.advertiseService("resume", &ExplorationNodelet::onResume, this));
+    services_.push_back(pnh.advertiseService("clear_boundary", &ExplorationNodelet::onClearBoundary, this));
+    publishBoundary();
+
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExplorationNodelet::onTimer, this);
+    status_timer_ = nh.createTimer(ros::Duration(1.0), &ExplorationNodelet::onStatusTimer, this);
+    NODELET_INFO("explorer: ready (results_dir '%s', max_time %.0f s, %s)", results_dir_.c_str(),
+                 loop_params_.max_time, autostart_ ? "starting when the map and tf arrive" : "waiting for ~start");
+  }
+
+  bool loadParams(ros::NodeHandle& pnh)
+  {
+    LoopParams& p = loop_params_;
+    pnh.param("blacklist_radius", p.blacklist_radius, p.blacklist_radius);
+    pnh.param("blacklist_duration", p.blacklist_duration, p.blacklist_duration);
+    pnh.param("progress_timeout", p.progress_timeout, p.progress_timeout);
+    pnh.param("min_progress", p.min_progress, p.min_progress);
+    pnh.param("frontier_match_radius", p.frontier_match_radius, p.frontier_match_radius);
+    pnh.param("switch_margin", p.switch_margin, p.switch_margin);
+    pnh.param("min_switch_interval", p.min_switch_interval, p.min_switch_interval);
+    pnh.param("max_time", p.max_time, p.max_time);
+    pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
+    pnh.param("rate", rate_, 2.0);
+    pnh.param("autostart", autostart_, true);
+    pnh.param("return_to_start", return_to_start_, false);
+    pnh.param<std::string>("results_dir", results_dir_, "");
+    pnh.param<std::string>("map_frame", map_frame_, "map");
+    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    std::vector<double> flat;
+    if (pnh.getParam("boundary", flat))
+    {
+      if (flat.size() % 2 != 0 || (flat.size() > 0 && flat.size() < 6))
+      {
+        NODELET_ERROR("explorer: boundary has %zu numbers; expected x1, y1, x2, y2, ... (at least 3 points)",
+                      flat.size());
+        return false;
+      }
+      for (std::size_t i = 0; i + 1 < flat.size(); i += 2)
+        boundary_.push_back(Point2{flat[i], flat[i + 1]});
+    }
+    std::string why;
+    if (!p.validate(&why) || !(rate_ > 0.0))
+    {
+      NODELET_ERROR("explorer: refusing parameters: %s", why.empty() ? "rate must be > 0" : why.c_str());
+      return false;
+    }
+    loop_ = std::make_unique<ExplorationLoop>(p);
+    running_ = autostart_;
+    return true;
+  }
+
+  // --- inputs -------------------------------------------------------------------------------
+
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string error;
+    explorer_core::OccupancyGrid grid;
+    if (!explorer_ros::fromRos(*msg, grid, error))
+    {
+      NODELET_WARN_THROTTLE(5.0, "explorer: ignoring map: %s", error.c_str());
+      return;
+    }
+    map_ = std::move(grid);
+    have_map_ = true;
+    if (started_at_ >= 0.0 && !finished_)
+    {
+      const CoverageSample c = measureCoverage(map_, thresholds_);
+      report_.addCoverage(now() - started_at_, c.known_free_m2, c.known_m2);
+    }
+  }
+
+  void onFrontiers(const explorer_msgs::FrontierArray::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<FrontierGoal> goals;
+    for (const auto& f : msg->frontiers)
+    {
+      if (!f.reachable)
+        continue;
+      const explorer_core::Pose2D vp = explorer_ros::fromRos(f.viewpoint);
+      if (!explorer_core::isFinite(vp) || !insidePolygon(boundary_, vp.x, vp.y))
+        continue;
+      goals.push_back(FrontierGoal{vp, f.cost});
+    }
+    frontiers_ = std::move(goals);
+    frontiers_count_ = static_cast<unsigned>(frontiers_->size());
+  }
+
+  void onPlannerStats(const explorer_msgs::PlannerStats::ConstPtr&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++plans_;
+  }
+
+  void onContacts(const std_msgs::UInt32::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    collisions_ = msg->data;
+  }
+
+  void onClickedPoint(const geometry_msgs::PointStamped::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != map_frame_)
+    {
+      NODELET_WARN("explorer: clicked point in frame '%s' ignored; the boundary is drawn in '%s'",
+                   msg->header.frame_id.c_str(), map_frame_.c_str());
+      return;
+    }
+    boundary_.push_back(Point2{msg->point.x, msg->point.y});
+    NODELET_INFO("explorer: boundary point %zu at (%.2f, %.2f)%s", boundary_.size(), msg->point.x, msg->point.y,
+                 boundary_.size() >= 3 ? ": exploration is bounded" : "");
+    publishBoundary();
+  }
+
+  // --- services -----------------------------------------------------------------------------
+
+  bool onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_ || loop_->state() == LoopState::kStopped)
+    {
+      loop_->restart();
+      finished_ = false;
+      started_at_ = -1.0;
+      report_ = ExplorationReport();
+    }
+    running_ = true;
+    res.success = true;
+    res.message = "exploring";
+    return true;
+  }
+
+  bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    loop_->stop();
+    move_base_->cancelAllGoals();
+    res.success = true;
+    res.message = "stopped";
+    return true;
+  }
+
+  bool onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    loop_->pause();
+    move_base_->cancelAllGoals();
+    goal_active_ = false;
+    res.success = loop_->state() == LoopState::kPaused;
+    res.message = res.success ? "paused" : std::string("cannot pause in state ") + toString(loop_->state());
+    return true;
+  }
+
+  bool onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    loop_->resume();
+    res.success = loop_->state() != LoopState::kPaused;
+    res.message = res.success ? "resumed" : "not paused";
+    return true;
+  }
+
+  bool onClearBoundary(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    boundary_.clear();
+    publishBoundary();
+    res.success = true;
+    res.message = "boundary cleared: exploring without bounds";
+    return true;
+  }
+
+  // --- the loop -----------------------------------------------------------------------------
+
+  double now() const { return ros::Time::now().toSec(); }
+
+  GoalStatus goalStatus()
+  {
+    if (!goal_active_)
+      return GoalStatus::kNone;
+    const auto state = move_base_->getState();
+    if (state == actionlib::SimpleClientGoalState::SUCCEEDED)
+      return GoalStatus::kSucceeded;
+    if (state == actionlib::SimpleClientGoalState::ABORTED || state == actionlib::SimpleClientGoalState::REJECTED ||
+        state == actionlib::SimpleClientGoalState::LOST)
+    {
+      // The planner's abort text begins with its typed status ("planner: goal_invalid: ...");
+      // anything that failed before driving counts as a planning failure.
+      const std::string text = state.getText();
+      return text.find("plan") != std::string::npos || text.find("invalid") != std::string::npos ||
+                     text.find("no_solution") != std::string::npos
+                 ? GoalStatus::kPlanFailed
+                 : GoalStatus::kBlocked;
+    }
+    return GoalStatus::kActive;
+  }
+
+  void onTimer(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_ || finished_)
+      return;
+    LoopInputs in;
+    in.now = now();
+    in.map_ready = have_map_;
+    explorer_core::Pose2D pose;
+    std::string error;
+    if (explorer_ros::lookupPose2D(tf_, map_frame_, base_frame_, ros::Time(0), pose, error))
+    {
+      in.pose = pose;
+      if (started_at_ >= 0.0)
+        report_.addPose(in.now - started_at_, pose);
+    }
+    else
+      NODELET_WARN_THROTTLE(5.0, "explorer: %s", error.c_str());
+    if (!move_base_->isServerConnected())
+    {
+      NODELET_WARN_THROTTLE(10.0, "explorer: waiting for the move_base action server (the planner)");
+      return;
+    }
+    if (started_at_ < 0.0 && in.map_ready && in.pose)
+    {
+      started_at_ = in.now;
+      start_pose_ = *in.pose;
+      NODELET_INFO("explorer: exploration started at (%.2f, %.2f)", pose.x, pose.y);
+    }
+    in.frontiers = frontiers_;
+    in.goal_status = goalStatus();
+
+    if (returning_)
+    {
+      if (in.goal_status != GoalStatus::kActive)
+      {
+        NODELET_INFO("explorer: return to start %s", in.goal_status == GoalStatus::kSucceeded ? "done" : "failed");
+        returning_ = false;
+        complete();
+      }
+      return;
+    }
+
+    const LoopState before = loop_->state();
+    const LoopCommand cmd = loop_->step(in);
+    apply(cmd);
+    if (!loop_->goal())
+      goal_active_ = false;
+    if (loop_->state() != before)
+      NODELET_INFO("explorer: %s -> %s", toString(before), toString(loop_->state()));
+    if (cmd.finished)
+    {
+      NODELET_INFO("explorer: finished: %s (%u goals, %u failures)", toString(loop_->outcome()), loop_->goalsSent(),
+                   loop_->failures());
+      if (return_to_start_ && loop_->state() == LoopState::kComplete)
+      {
+        sendGoal(start_pose_);
+        returning_ = true;
+        return;
+      }
+      complete();
+    }
+  }
+
+  void apply(const LoopCommand& cmd)
+  {
+    for (const auto& b : cmd.blacklist)
+    {
+      explorer_msgs::BlacklistGoal srv;
+      srv.request.position.x = b.x;
+      srv.request.position.y = b.y;
+      srv.request.radius = loop_params_.blacklist_radius;
+      srv.request.duration = loop_params_.blacklist_duration;
+      NODELET_WARN("explorer: giving up on goal (%.2f, %.2f): %s; blacklisted for %.0f s", b.x, b.y,
+                   toString(loop_->lastFailure()),
+                   loop_params_.blacklist_duration);
+      if (!blacklist_client_.call(srv) || !srv.response.success)
+        NODELET_WARN_THROTTLE(10.0, "explorer: the frontier blacklist service did not accept (%.2f, %.2f)", b.x, b.y);
+    }
+    if (cmd.clear_blacklist_near)
+    {
+      explorer_msgs::BlacklistGoal srv;
+      srv.request.position.x = cmd.clear_blacklist_near->x;
+      srv.request.position.y = cmd.clear_blacklist_near->y;
+      srv.request.radius = loop_params_.blacklist_radius;
+      srv.request.clear = true;
+      blacklist_client_.call(srv);
+    }
+    if (cmd.send_goal)
+      sendGoal(*cmd.send_goal);
+    else if (cmd.cancel_goal && goal_active_)
+    {
+      move_base_->cancelGoal();
+      goal_active_ = false;
+    }
+  }
+
+  void sendGoal(const explorer_core::Pose2D& goal)
+  {
+    move_base_msgs::MoveBaseGoal g;
+    g.target_pose.header.frame_id = map_frame_;
+    g.target_pose.header.stamp = ros::Time::now();
+    g.target_pose.pose = explorer_ros::toRos(goal);
+    move_base_->sendGoal(g);
+    goal_active_ = true;
+    goal_ = g.target_pose;
+    NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
+  }
+
+  void complete()
+  {
+    finished_ = true;
+    if (goal_active_)
+      move_base_->cancelAllGoals();
+    goal_active_ = false;
+    writeResults();
+    explorer_msgs::ExplorationStatus s = status();
+    done_pub_.publish(s);
+    NODELET_INFO("explorer: done: %s, %.1f m2 known, %.1f m travelled in %.1f s", s.outcome.c_str(), s.known_area,
+                 s.distance_travelled, s.elapsed_time);
+  }
+
+  void writeResults()
+  {
+    if (results_dir_.empty())
+      return;
+    if (!makeDirectories(results_dir_))
+    {
+      NODELET_ERROR("explorer: cannot create results_dir '%s'; no results written", results_dir_.c_str());
+      return;
+    }
+    std::string error;
+    if (have_map_ && !explorer_core::saveMap(map_, results_dir_ + "/map", thresholds_, error))
+      NODELET_ERROR("explorer: %s", error.c_str());
+    if (have_map_)
+    {
+      const CoverageSample c = measureCoverage(map_, thresholds_);
+      report_.addCoverage(now() - started_at_, c.known_free_m2, c.known_m2);
+    }
+    ExplorationReport::Summary s;
+    s.outcome = toString(loop_->outcome());
+    s.sim_time_s = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
+    s.collisions = collisions_;
+    s.goals = loop_->goalsSent();
+    s.replans = plans_ > loop_->goalsSent() ? plans_ - loop_->goalsSent() : 0;
+    s.planning_failures = loop_->failures();
+    if (!report_.writeCoverageCsv(results_dir_ + "/coverage.csv", error) ||
+        !report_.writePathCsv(results_dir_ + "/path.csv", error) ||
+        !report_.writeSummaryYaml(results_dir_ + "/summary.yaml", s, error))
+      NODELET_ERROR("explorer: %s", error.c_str());
+    else
+      NODELET_INFO("explorer: results written to %s", results_dir_.c_str());
+  }
+
+  explorer_msgs::ExplorationStatus status() const
+  {
+    explorer_msgs::ExplorationStatus s;
+    s.header.stamp = ros::Time::now();
+    s.header.frame_id = map_frame_;
+    s.state = static_cast<uint8_t>(loop_->state());
+    s.outcome = toString(loop_->outcome());
+    s.goal = goal_;
+    s.frontiers_left = frontiers_count_;
+    if (have_map_)
+    {
+      const CoverageSample c = measureCoverage(map_, thresholds_);
+      s.known_area = c.known_m2;
+      s.known_free_area = c.known_free_m2;
+    }
+    s.distance_travelled = report_.distance();
+    s.elapsed_time = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
+    s.replans = plans_ > loop_->goalsSent() ? plans_ - loop_->goalsSent() : 0;
+    s.failures = loop_->failures();
+    return s;
+  }
+
+  void onStatusTimer(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto s = status();
+    status_pub_.publish(s);
+    if (started_at_ >= 0.0 && !finished_)
+      NODELET_INFO_THROTTLE(10.0, "explorer: %s, %.1f m2 known, %u frontiers, %.1f m travelled, %.0f s",
+                            toString(loop_->state()), s.known_area, s.frontiers_left, s.distance_travelled,
+                            s.elapsed_time);
+  }
+
+  void publishBoundary()
+  {
+    visualization_msgs::Marker m;
+    m.header.frame_id = map_frame_;
+    m.ns = "exploration_boundary";
+    m.type = visualization_msgs::Marker::LINE_STRIP;
+    m.action = boundary_.size() >= 3 ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;
+    m.scale.x = 0.05;
+    m.color.r = 1.0;
+    m.color.g = 0.6;
+    m.color.a = 1.0;
+    m.pose.orientation.w = 1.0;
+    for (std::size_t i = 0; i <= boundary_.size() && boundary_.size() >= 3; ++i)
+    {
+      geometry_msgs::Point p;
+      p.x = boundary_[i % boundary_.size()].x;
+      p.y = boundary_[i % boundary_.size()].y;
+      m.points.push_back(p);
+    }
+    boundary_pub_.publish(m);
+  }
+
+  std::mutex mutex_;
+  LoopParams loop_params_;
+  std::unique_ptr<ExplorationLoop> loop_;
+  ExplorationReport report_;
+  explorer_core::OccupancyThresholds thresholds_;
+  explorer_core::OccupancyGrid map_;
+  bool have_map_{false};
+  std::optional<std::vector<FrontierGoal>> frontiers_;
+  unsigned frontiers_count_{0};
+  std::vector<Point2> boundary_;
+  unsigned plans_{0};
+  unsigned collisions_{0};
+  double rate_{2.0};
+  bool autostart_{true};
+  bool running_{false};
+  bool finished_{false};
+  bool return_to_start_{false};
+  bool returning_{false};
+  bool goal_active_{false};
+  double started_at_{-1.0};
+  explorer_core::Pose2D start_pose_;
+  geometry_msgs::PoseStamped goal_;
+  std::string results_dir_, map_frame_, base_frame_;
+
+  tf2_ros::Buffer tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<MoveBaseClient> move_base_;
+  ros::Publisher status_pub_, done_pub_, boundary_pub_;
+  ros::Subscriber map_sub_, frontier_sub_, stats_sub_, contacts_sub_, clicked_sub_;
+  ros::ServiceClient blacklist_client_;
+  std::vector<ros::ServiceServer> services_;
+  ros::Timer timer_, status_timer_;
+};
+
+}  // namespace explorer
+
+PLUGINLIB_EXPORT_CLASS(explorer::ExplorationNodelet, nodelet::Nodelet)

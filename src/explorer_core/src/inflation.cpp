@@ -2,6 +2,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace explorer_core
 {
 cv::Mat obstacleMask(const OccupancyGrid& grid, const OccupancyThresholds& thresholds, bool unknown_is_obstacle)
@@ -52,6 +55,86 @@ cv::Mat inflateFromDistance(const cv::Mat& distance_field, double radius)
 cv::Mat inflate(const cv::Mat& obstacle_mask, double radius, double resolution)
 {
   return inflateFromDistance(distanceField(obstacle_mask, resolution), radius);
+}
+
+CellDisc CellDisc::make(double radius, double resolution)
+{
+  CV_Assert(radius >= 0.0 && resolution > 0.0);
+  CellDisc d;
+  // Same tolerance as inflateFromDistance(): a centre at exactly `radius` is inside.
+  const double r = radius + 1e-6;
+  d.radius_cells = static_cast<int>(std::floor(r / resolution));
+  d.half_width.resize(2 * d.radius_cells + 1);
+  for (int dy = -d.radius_cells; dy <= d.radius_cells; ++dy)
+  {
+    const double ry = dy * resolution;
+    int w = 0;
+    while ((w + 1) * resolution * ((w + 1) * resolution) + ry * ry <= r * r)
+      ++w;
+    d.half_width[dy + d.radius_cells] = w;
+  }
+  return d;
+}
+
+cv::Mat CellDisc::kernel() const
+{
+  const int n = 2 * radius_cells + 1;
+  cv::Mat k = cv::Mat::zeros(n, n, CV_8U);
+  for (int dy = -radius_cells; dy <= radius_cells; ++dy)
+  {
+    const int w = half_width[dy + radius_cells];
+    k.row(dy + radius_cells).colRange(radius_cells - w, radius_cells + w + 1).setTo(1);
+  }
+  return k;
+}
+
+bool nearObstacle(const OccupancyGrid& grid, const OccupancyThresholds& thresholds, const CellDisc& disc, int cx,
+                  int cy)
+{
+  const GridGeometry& g = grid.geometry;
+  const int8_t occ = static_cast<int8_t>(thresholds.occupied_min);
+  const int r = disc.radius_cells;
+  for (int dy = -r; dy <= r; ++dy)
+  {
+    const int y = cy + dy;
+    if (y < 0 || y >= g.height)
+      continue;
+    const int w = disc.half_width[dy + r];
+    const int x0 = std::max(0, cx - w);
+    const int x1 = std::min(g.width - 1, cx + w);
+    const int8_t* row = grid.data.data() + static_cast<std::size_t>(y) * g.width;
+    for (int x = x0; x <= x1; ++x)
+      if (row[x] >= occ)
+        return true;
+  }
+  return false;
+}
+
+void inflateRegion(const OccupancyGrid& grid, const OccupancyThresholds& thresholds, const CellDisc& disc,
+                   const cv::Rect& roi, cv::Mat& inflated)
+{
+  const GridGeometry& g = grid.geometry;
+  CV_Assert(inflated.type() == CV_8U && inflated.rows == g.height && inflated.cols == g.width);
+  const cv::Rect area = roi & cv::Rect(0, 0, g.width, g.height);
+  if (area.empty())
+    return;
+  const int r = disc.radius_cells;
+  // Obstacles of the region grown by the radius, with zero padding where it leaves the grid, so
+  // that the dilation of the padded patch is exact on the region.
+  const cv::Rect grown(area.x - r, area.y - r, area.width + 2 * r, area.height + 2 * r);
+  cv::Mat patch = cv::Mat::zeros(grown.height, grown.width, CV_8U);
+  const cv::Rect inside = grown & cv::Rect(0, 0, g.width, g.height);
+  const int8_t occ = static_cast<int8_t>(thresholds.occupied_min);
+  for (int y = inside.y; y < inside.y + inside.height; ++y)
+  {
+    const int8_t* src = grid.data.data() + static_cast<std::size_t>(y) * g.width;
+    uint8_t* dst = patch.ptr<uint8_t>(y - grown.y) + (inside.x - grown.x);
+    for (int x = inside.x; x < inside.x + inside.width; ++x)
+      dst[x - inside.x] = src[x] >= occ ? 255 : 0;
+  }
+  cv::Mat dilated;
+  cv::dilate(patch, dilated, disc.kernel(), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  dilated(cv::Rect(r, r, area.width, area.height)).copyTo(inflated(area));
 }
 
 }  // namespace explorer_core

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "explorer_core/inflation.h"
 
 using explorer_core::GridGeometry;
@@ -68,6 +70,43 @@ TEST(Inflate, DiscOfTheRobotRadius)
       count += inside;
     }
   EXPECT_EQ(cv::countNonZero(inflated), count);
+}
+
+TEST(CellDisc, LocalInflationMatchesInflate)
+{
+  const unsigned seed = 20261214;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> value(0, 99);
+  const OccupancyThresholds t;
+  for (const double radius : {0.0, 0.05, 0.12, 0.227, 0.4})
+  {
+    OccupancyGrid grid = emptyGrid(57, 43, 0.05);
+    for (auto& v : grid.data)
+    {
+      const int u = value(rng);
+      v = u < 3 ? explorer_core::kOccupied : (u < 10 ? explorer_core::kUnknown : explorer_core::kFree);
+    }
+    const cv::Mat expected = explorer_core::inflate(explorer_core::obstacleMask(grid, t), radius, 0.05);
+    const auto disc = explorer_core::CellDisc::make(radius, 0.05);
+    int disc_cells = 0;
+    for (int w : disc.half_width)
+      disc_cells += 2 * w + 1;
+    EXPECT_EQ(cv::countNonZero(disc.kernel()), disc_cells);
+    // Regions that touch the border, lie inside, or stick out of the grid.
+    cv::Mat local(grid.geometry.height, grid.geometry.width, CV_8U, cv::Scalar(7));
+    for (const cv::Rect roi : {cv::Rect(0, 0, 20, 20), cv::Rect(20, 0, 40, 25), cv::Rect(-5, 20, 30, 30),
+                               cv::Rect(25, 20, 40, 40)})
+      explorer_core::inflateRegion(grid, t, disc, roi, local);
+    for (int y = 0; y < grid.geometry.height; ++y)
+      for (int x = 0; x < grid.geometry.width; ++x)
+      {
+        const bool want = expected.at<uint8_t>(y, x) != 0;
+        ASSERT_EQ(explorer_core::nearObstacle(grid, t, disc, x, y), want)
+            << "seed " << seed << " radius " << radius << " cell " << x << "," << y;
+        ASSERT_EQ(local.at<uint8_t>(y, x), want ? 255 : 0)
+            << "seed " << seed << " radius " << radius << " cell " << x << "," << y;
+      }
+  }
 }
 
 int main(int argc, char** argv)

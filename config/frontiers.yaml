@@ -1,0 +1,37 @@
+# Frontier detection and goal selection (explorer_frontiers/FrontierNodelet). Keys = FrontierParams
+# fields (include/explorer_frontiers/frontier_params.h); robot_radius comes from the robot profile.
+
+# Map interpretation: occupancy in [0, free_max] is free, in [occupied_min, 100] an obstacle, so
+# probabilistic SLAM maps (gmapping, slam_toolbox, cartographer) work.
+free_max: 25
+occupied_min: 65
+
+# Detection: obstacles dilated by robot_radius + inflation_margin; a free cell with an unknown
+# neighbour (4 or 8) outside the dilated obstacles is a frontier cell.
+inflation_margin: 0.05       # [m]
+neighbourhood: 8
+
+# Clustering (8-connected) and viewpoints.
+min_frontier_length: 0.3     # [m] shorter clusters are noise
+max_frontier_extent: 3.0     # [m] longer clusters are split into several goals
+viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the median cell
+
+# Information gain: unknown cells seen from the viewpoint by gain_rays rays up to sensor_range.
+sensor_range: 4.0            # [m]
+gain_rays: 90
+
+# Selection: nearest | farthest | combined (paper's comparison); combined cost =
+# w_dist * path [m] + w_orient * heading change [rad] - w_gain * gain [m^2] - w_size * length [m].
+strategy: combined
+w_dist: 1.0
+w_orient: 0.5
+w_gain: 0.1
+w_size: 0.0
+min_distance: 1.0            # [m] frontiers at least this far (path) are preferred
+hysteresis_margin: 0.5       # keep the previous goal unless another is cheaper by this much
+hysteresis_radius: 0.5       # [m] frontiers within this of the previous goal count as the same
+
+# Nodelet only.
+map_frame: map
+base_frame: base_footprint
+publish_cells: false         # fill Frontier.cells in ~frontiers (large messages)

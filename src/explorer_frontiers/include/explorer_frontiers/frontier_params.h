@@ -1,0 +1,94 @@
+// Parameters of frontier detection and selection, shared by the core, the nodelet and the tests.
+#pragma once
+
+#include <string>
+
+#include "explorer_core/grid.h"
+
+namespace explorer_frontiers
+{
+/// How a goal is chosen among the reachable frontiers (the paper compares nearest and farthest).
+enum class Strategy
+{
+  kNearest,   ///< shortest path distance
+  kFarthest,  ///< longest path distance
+  kCombined   ///< w_dist * distance + w_orient * heading change - w_gain * gain - w_size * length
+};
+
+bool parseStrategy(const std::string& name, Strategy& out);
+std::string toString(Strategy s);
+
+/**
+ * Every tunable of the frontier pipeline. Keys of config/frontiers.yaml are these field names;
+ * robot_radius comes from the robot profile. Lengths in metres, angles in radians.
+ */
+struct FrontierParams
+{
+  // Map interpretation: occupancy in [0, free_max] is free, in [occupied_min, 100] occupied.
+  int free_max{25};
+  int occupied_min{65};
+
+  // Detection.
+  double robot_radius{0.177};      ///< [m] disc robot
+  double inflation_margin{0.05};   ///< [m] added to robot_radius for the dilated obstacles
+  int neighbourhood{8};            ///< 4 or 8: which unknown neighbours make a free cell a frontier cell
+
+  // Clustering (8-connected components of frontier cells).
+  double min_frontier_length{0.3};  ///< [m] clusters with fewer cells x resolution are dropped
+  double max_frontier_extent{3.0};  ///< [m] clusters whose bounding-box diagonal exceeds this are split
+
+  // Viewpoints.
+  double viewpoint_search_radius{1.0};  ///< [m] around the median cell, for a free, clear, reachable cell
+
+  // Information gain: unknown cells seen by `gain_rays` rays cast to `sensor_range`.
+  double sensor_range{4.0};  ///< [m]
+  int gain_rays{90};
+
+  // Selection.
+  std::string strategy{"combined"};  ///< nearest | farthest | combined
+  double w_dist{1.0};                ///< cost per metre of path
+  double w_orient{0.5};              ///< cost per radian of heading change
+  double w_gain{0.1};                ///< cost reduction per m^2 of visible unknown area
+  double w_size{0.0};                ///< cost reduction per metre of frontier length
+  double min_distance{1.0};          ///< [m] frontiers at least this far (path) are preferred
+  double hysteresis_margin{0.5};     ///< keep the previous goal unless another is better by this much (cost)
+  double hysteresis_radius{0.5};     ///< [m] a frontier within this of the previous goal is "the same"
+
+  /// Refuses inconsistent values; `why` names the parameter and its value.
+  bool validate(std::string* why = nullptr) const;
+
+  explorer_core::OccupancyThresholds thresholds() const { return {free_max, occupied_min}; }
+  /// Radius [m] of the dilation of obstacles: robot_radius + inflation_margin.
+  double inflationRadius() const { return robot_radius + inflation_margin; }
+  Strategy strategyEnum() const;
+
+  /**
+   * Fills every field from a source: `get(name, field)` overwrites `field` when the source holds
+   * `name` and leaves the default otherwise. The nodelet passes ros::NodeHandle::param, the tests a
+   * YAML reader, so both go through the same list of keys.
+   */
+  template <class Get>
+  void load(Get&& get)
+  {
+    get("free_max", free_max);
+    get("occupied_min", occupied_min);
+    get("robot_radius", robot_radius);
+    get("inflation_margin", inflation_margin);
+    get("neighbourhood", neighbourhood);
+    get("min_frontier_length", min_frontier_length);
+    get("max_frontier_extent", max_frontier_extent);
+    get("viewpoint_search_radius", viewpoint_search_radius);
+    get("sensor_range", sensor_range);
+    get("gain_rays", gain_rays);
+    get("strategy", strategy);
+    get("w_dist", w_dist);
+    get("w_orient", w_orient);
+    get("w_gain", w_gain);
+    get("w_size", w_size);
+    get("min_distance", min_distance);
+    get("hysteresis_margin", hysteresis_margin);
+    get("hysteresis_radius", hysteresis_radius);
+  }
+};
+
+}  // namespace explorer_frontiers

@@ -1,0 +1,113 @@
+#include "explorer_frontiers/frontier_selection.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace explorer_frontiers
+{
+void Blacklist::add(double x, double y, double radius, double duration, double now)
+{
+  const double expiry = duration > 0.0 ? now + duration : std::numeric_limits<double>::infinity();
+  entries_.push_back(Entry{x, y, radius, expiry});
+}
+
+void Blacklist::prune(double now)
+{
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.expiry < now; }),
+                 entries_.end());
+}
+
+bool Blacklist::contains(double x, double y, double now) const
+{
+  for (const Entry& e : entries_)
+    if (e.expiry >= now && std::hypot(x - e.x, y - e.y) <= e.radius)
+      return true;
+  return false;
+}
+
+FrontierSelector::FrontierSelector(const FrontierParams& params) : params_(params)
+{
+  std::string why;
+  if (!params_.validate(&why))
+    throw std::invalid_argument("frontiers: " + why);
+  strategy_ = params_.strategyEnum();
+}
+
+int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution,
+                             double now)
+{
+  blacklist_.prune(now);
+  // Rank key: group (0 preferred, 1 closer than min_distance, 2 blacklisted, 3 unreachable), cost.
+  std::vector<int> group(frontiers.size());
+  bool any_far = false;
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+  {
+    Frontier& f = frontiers[i];
+    f.heading_change = headingChange(robot, f.viewpoint.x, f.viewpoint.y);
+    f.blacklisted = blacklist_.contains(f.viewpoint.x, f.viewpoint.y, now);
+    if (!f.reachable)
+    {
+      f.cost = std::numeric_limits<double>::infinity();
+      group[i] = 3;
+      continue;
+    }
+    f.cost = strategyCost(params_, strategy_, f.path_distance, f.heading_change,
+                          f.information_gain * resolution * resolution, f.size() * resolution);
+    group[i] = f.blacklisted ? 2 : (f.path_distance >= params_.min_distance ? 0 : 1);
+    any_far = any_far || group[i] == 0;
+  }
+  // When no frontier is beyond the threshold, all reachable ones compete equally.
+  if (!any_far)
+    for (int& gr : group)
+      if (gr == 1)
+        gr = 0;
+  std::vector<std::size_t> order(frontiers.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (group[a] != group[b])
+      return group[a] < group[b];
+    return frontiers[a].cost < frontiers[b].cost;
+  });
+  if (order.empty() || group[order[0]] >= 2)
+  {
+    std::vector<Frontier> ranked;
+    ranked.reserve(frontiers.size());
+    for (std::size_t i : order)
+      ranked.push_back(std::move(frontiers[i]));
+    frontiers.swap(ranked);
+    return -1;
+  }
+  // Hysteresis: keep the frontier that continues the previous goal while it stays nearly as good.
+  if (has_previous_)
+  {
+    const std::size_t best = order[0];
+    std::size_t keep = order.size();
+    double keep_d = params_.hysteresis_radius;
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      const std::size_t i = order[k];
+      if (group[i] != group[best])
+        break;
+      const double d = std::hypot(frontiers[i].viewpoint.x - previous_x_, frontiers[i].viewpoint.y - previous_y_);
+      if (d <= keep_d)
+      {
+        keep_d = d;
+        keep = k;
+      }
+    }
+    if (keep < order.size() && frontiers[order[keep]].cost <= frontiers[best].cost + params_.hysteresis_margin)
+      std::rotate(order.begin(), order.begin() + keep, order.begin() + keep + 1);
+  }
+  std::vector<Frontier> ranked;
+  ranked.reserve(frontiers.size());
+  for (std::size_t i : order)
+    ranked.push_back(std::move(frontiers[i]));
+  frontiers.swap(ranked);
+  has_previous_ = true;
+  previous_x_ = frontiers[0].viewpoint.x;
+  previous_y_ = frontiers[0].viewpoint.y;
+  return 0;
+}
+
+}  // namespace explorer_frontiers

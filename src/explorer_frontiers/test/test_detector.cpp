@@ -1,0 +1,362 @@
+// Frontier detection, clustering, viewpoints, reachability and gain on synthetic grids with known
+// answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "explorer_frontiers/frontier_detector.h"
+#include "explorer_frontiers/frontier_pipeline.h"
+
+using explorer_core::Cell;
+using explorer_core::GridGeometry;
+using explorer_core::kFree;
+using explorer_core::kOccupied;
+using explorer_core::kUnknown;
+using explorer_core::OccupancyGrid;
+using explorer_core::Pose2D;
+using namespace explorer_frontiers;
+
+namespace
+{
+OccupancyGrid makeGrid(int w, int h, int8_t fill, double res = 0.1)
+{
+  GridGeometry g;
+  g.width = w;
+  g.height = h;
+  g.resolution = res;
+  return OccupancyGrid(g, fill);
+}
+
+void fillRect(OccupancyGrid& g, int x0, int y0, int x1, int y1, int8_t v)
+{
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      g.at(x, y) = v;
+}
+
+/// Small robot so that test geometry stays readable: dilation radius 0.15 m = 1.5 cells at 0.1 m.
+FrontierParams smallRobot()
+{
+  FrontierParams p;
+  p.robot_radius = 0.1;
+  p.inflation_margin = 0.05;
+  p.min_frontier_length = 0.0;
+  p.max_frontier_extent = 100.0;
+  return p;
+}
+
+Pose2D at(const OccupancyGrid& g, int cx, int cy) { return {g.geometry.cellCenterX(cx), g.geometry.cellCenterY(cy), 0.0}; }
+
+std::set<std::pair<int, int>> cellsOf(const std::vector<Frontier>& fs)
+{
+  std::set<std::pair<int, int>> s;
+  for (const Frontier& f : fs)
+    for (const Cell& c : f.cells)
+      s.insert({c.x, c.y});
+  return s;
+}
+}  // namespace
+
+TEST(Detection, FrontierCellsExactAtAFreeUnknownBorder)
+{
+  // Columns 0..9 free, 10..19 unknown: the frontier is column 9 (every row), with either
+  // neighbourhood.
+  for (int nb : {4, 8})
+  {
+    OccupancyGrid g = makeGrid(20, 12, kUnknown);
+    fillRect(g, 0, 0, 9, 11, kFree);
+    FrontierParams p = smallRobot();
+    p.neighbourhood = nb;
+    FrontierDetector d(p);
+    std::vector<Frontier> fs;
+    std::string err;
+    ASSERT_TRUE(d.detect(g, fs, err)) << err;
+    EXPECT_EQ(d.frontierCellCount(), 12u);
+    std::set<std::pair<int, int>> want;
+    for (int y = 0; y < 12; ++y)
+      want.insert({9, y});
+    EXPECT_EQ(cellsOf(fs), want) << "neighbourhood " << nb;
+    ASSERT_EQ(fs.size(), 1u);
+    EXPECT_EQ(fs[0].bbox_min.x, 9);
+    EXPECT_EQ(fs[0].bbox_max.y, 11);
+    EXPECT_NEAR(fs[0].centroid_x, 0.95, 1e-9);
+    EXPECT_NEAR(fs[0].centroid_y, 0.6, 1e-9);
+    // Facing the unknown side (+x).
+    EXPECT_NEAR(fs[0].viewpoint.yaw, 0.0, 1e-6);
+  }
+}
+
+TEST(Detection, DiagonalNeighbourCountsOnlyWithEight)
+{
+  OccupancyGrid g = makeGrid(9, 9, kFree);
+  g.at(4, 4) = kUnknown;
+  FrontierParams p = smallRobot();
+  std::vector<Frontier> fs;
+  std::string err;
+  p.neighbourhood = 8;
+  FrontierDetector d8(p);
+  ASSERT_TRUE(d8.detect(g, fs, err));
+  EXPECT_EQ(d8.frontierCellCount(), 8u);
+  p.neighbourhood = 4;
+  FrontierDetector d4(p);
+  ASSERT_TRUE(d4.detect(g, fs, err));
+  EXPECT_EQ(d4.frontierCellCount(), 4u);
+  EXPECT_EQ(cellsOf(fs), (std::set<std::pair<int, int>>{{3, 4}, {5, 4}, {4, 3}, {4, 5}}));
+}
+
+TEST(Detection, ProbabilisticValuesUseTheThresholds)
+{
+  // A SLAM map: 12 is free, 80 an obstacle, 50 unknown (between the thresholds).
+  OccupancyGrid g = makeGrid(30, 10, 12);
+  fillRect(g, 20, 0, 29, 9, 50);
+  FrontierParams p = smallRobot();
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err));
+  EXPECT_EQ(d.frontierCellCount(), 10u);  // column 19
+  // An 80 cell right on the frontier dilates it away: rows within 1.5 cells of (19, 5) vanish.
+  g.at(19, 5) = 80;
+  ASSERT_TRUE(d.detect(g, fs, err));
+  std::set<std::pair<int, int>> got = cellsOf(fs);
+  for (int y = 4; y <= 6; ++y)
+    EXPECT_EQ(got.count({19, y}), 0u) << y;
+  EXPECT_EQ(got.count({19, 2}), 1u);
+  EXPECT_EQ(got.count({19, 8}), 1u);
+}
+
+TEST(Detection, NoFrontierCellInsideDilatedObstacles)
+{
+  // A wall parallel to the frontier, 2 cells away: with a 0.25 m dilation (2.5 cells) no frontier
+  // cell survives; with 0.15 m (1.5 cells) all do.
+  OccupancyGrid g = makeGrid(20, 10, kUnknown);
+  fillRect(g, 0, 0, 9, 9, kFree);
+  fillRect(g, 7, 0, 7, 9, kOccupied);
+  FrontierParams p = smallRobot();
+  std::vector<Frontier> fs;
+  std::string err;
+  FrontierDetector narrow(p);
+  ASSERT_TRUE(narrow.detect(g, fs, err));
+  EXPECT_EQ(narrow.frontierCellCount(), 10u);
+  p.inflation_margin = 0.15;
+  FrontierDetector wide(p);
+  ASSERT_TRUE(wide.detect(g, fs, err));
+  EXPECT_EQ(wide.frontierCellCount(), 0u);
+  EXPECT_TRUE(fs.empty());
+}
+
+TEST(Clustering, CountsMinimumSizeAndSplitting)
+{
+  // Three frontier segments on the right edge of a free room: 20, 5 and 60 cells long.
+  OccupancyGrid g = makeGrid(40, 100, kOccupied);
+  fillRect(g, 1, 1, 30, 98, kFree);
+  fillRect(g, 31, 2, 31, 21, kUnknown);   // 20 cells
+  fillRect(g, 31, 30, 31, 34, kUnknown);  // 5 cells
+  fillRect(g, 31, 38, 31, 97, kUnknown);  // 60 cells
+  FrontierParams p = smallRobot();
+  p.inflation_margin = 0.0;  // dilation 1 cell: the frontier column 30 keeps cells 1 away from walls
+  std::vector<Frontier> fs;
+  std::string err;
+  {
+    FrontierDetector d(p);
+    ASSERT_TRUE(d.detect(g, fs, err));
+    EXPECT_EQ(fs.size(), 3u);
+  }
+  p.min_frontier_length = 1.0;  // 10 cells at 0.1 m: the 5-cell segment goes
+  {
+    FrontierDetector d(p);
+    ASSERT_TRUE(d.detect(g, fs, err));
+    EXPECT_EQ(fs.size(), 2u);
+    for (const Frontier& f : fs)
+      EXPECT_GE(f.size(), 10u);
+  }
+  p.max_frontier_extent = 2.5;  // the 6 m segment splits into pieces no longer than 2.5 m
+  {
+    FrontierDetector d(p);
+    ASSERT_TRUE(d.detect(g, fs, err));
+    std::size_t total = 0;
+    for (const Frontier& f : fs)
+    {
+      const double diag = std::hypot(f.bbox_max.x - f.bbox_min.x + 1, f.bbox_max.y - f.bbox_min.y + 1) * 0.1;
+      EXPECT_LE(diag, 2.5 + 1e-9);
+      total += f.size();
+    }
+    EXPECT_GE(fs.size(), 4u);  // 20 cells stay one, 60 cells become at least 3
+    EXPECT_EQ(total, d.frontierCellCount() - 5u);  // all but the dropped 5-cell segment
+  }
+}
+
+TEST(Viewpoints, FreeReachableAndBehindWallExcluded)
+{
+  // Two rooms separated by a solid wall; each has a frontier (unknown strip on its far side).
+  // The robot is in the left room: only the left frontier is reachable.
+  OccupancyGrid g = makeGrid(60, 30, kOccupied);
+  fillRect(g, 1, 1, 27, 28, kFree);   // left room
+  fillRect(g, 32, 1, 57, 28, kFree);  // right room behind the wall x = 28..31
+  fillRect(g, 5, 29, 20, 29, kUnknown);
+  fillRect(g, 40, 29, 55, 29, kUnknown);
+  FrontierParams p = smallRobot();
+  FrontierPipeline pipe(p);
+  std::string err;
+  ASSERT_TRUE(pipe.setMap(g, err)) << err;
+  ASSERT_EQ(pipe.clusters().size(), 2u);
+  const FrontierResult r = pipe.update(at(g, 10, 10), 0.0);
+  ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+  ASSERT_EQ(r.frontiers.size(), 2u);
+  ASSERT_EQ(r.selected, 0);
+  const Frontier& good = r.frontiers[0];
+  const Frontier& behind = r.frontiers[1];
+  EXPECT_TRUE(good.reachable);
+  EXPECT_LT(good.viewpoint.x, 2.8);
+  EXPECT_FALSE(behind.reachable);
+  EXPECT_GT(behind.centroid_x, 3.2);
+  EXPECT_EQ(behind.path_distance, -1.0);
+  // The viewpoint is a free cell outside the dilated obstacles, and faces the unknown (+y).
+  const Cell v = good.viewpoint_cell;
+  EXPECT_TRUE(p.thresholds().isFree(g.at(v.x, v.y)));
+  EXPECT_NEAR(good.viewpoint.yaw, M_PI / 2, 1e-6);
+  // Straight-line lower bound and octile upper bound on the path distance.
+  const Pose2D robot = at(g, 10, 10);
+  const double straight = std::hypot(good.viewpoint.x - robot.x, good.viewpoint.y - robot.y);
+  EXPECT_GE(good.path_distance, straight * 0.98);
+  EXPECT_LE(good.path_distance, straight * 1.1 + 0.1);
+  EXPECT_GT(good.information_gain, 0.0);
+  EXPECT_EQ(behind.information_gain, 0.0);  // gain is computed for reachable frontiers only
+}
+
+TEST(Viewpoints, UnreachableMedianMovesToNearestReachableCell)
+{
+  // A frontier along row 30 whose middle lies in a pocket (a U-shaped shelf open only towards the
+  // unknown): the pocket's cluster has its median cell where the robot cannot go, so its
+  // viewpoint moves to the nearest reachable clear cell.
+  OccupancyGrid g = makeGrid(40, 40, kOccupied);
+  fillRect(g, 1, 1, 38, 30, kFree);
+  fillRect(g, 10, 31, 30, 31, kUnknown);
+  fillRect(g, 17, 25, 23, 25, kOccupied);
+  fillRect(g, 17, 25, 17, 30, kOccupied);
+  fillRect(g, 23, 25, 23, 30, kOccupied);
+  FrontierParams p = smallRobot();
+  p.viewpoint_search_radius = 1.5;
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err));
+  ASSERT_FALSE(fs.empty());
+  ASSERT_EQ(d.computeReachability(at(g, 5, 5), fs, err), ReachStatus::kOk) << err;
+  for (const Frontier& f : fs)
+  {
+    if (!f.reachable)
+      continue;
+    EXPECT_TRUE(d.isClear(f.viewpoint_cell));
+    EXPECT_GE(d.pathDistance(f.viewpoint_cell), 0.0);
+  }
+  bool moved = false;
+  for (const Frontier& f : fs)
+    if (f.reachable && !(f.viewpoint_cell == f.median_cell))
+    {
+      moved = true;
+      EXPECT_LE(std::hypot(f.viewpoint_cell.x - f.median_cell.x, f.viewpoint_cell.y - f.median_cell.y), 15.0 + 1e-9);
+    }
+  EXPECT_TRUE(moved);
+}
+
+TEST(Reachability, RobotInsideDilatedZoneCanLeave)
+{
+  // The robot stands next to a wall (inside the dilated zone): frontiers stay reachable.
+  OccupancyGrid g = makeGrid(30, 30, kOccupied);
+  fillRect(g, 1, 1, 28, 27, kFree);
+  fillRect(g, 5, 28, 25, 28, kUnknown);
+  FrontierParams p = smallRobot();
+  FrontierPipeline pipe(p);
+  std::string err;
+  ASSERT_TRUE(pipe.setMap(g, err));
+  const FrontierResult r = pipe.update(at(g, 1, 10), 0.0);  // cell 1 touches the wall at x = 0
+  ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+  ASSERT_EQ(r.selected, 0);
+  EXPECT_TRUE(r.frontiers[0].reachable);
+}
+
+TEST(BadInput, ClearErrorsOrEmptyResultsNeverACrash)
+{
+  FrontierParams p = smallRobot();
+  FrontierPipeline pipe(p);
+  std::string err;
+  // No map yet.
+  EXPECT_EQ(pipe.update(Pose2D{}, 0.0).status, ReachStatus::kNoMap);
+  // Empty grid.
+  EXPECT_FALSE(pipe.setMap(OccupancyGrid(), err));
+  EXPECT_NE(err.find("no cells"), std::string::npos) << err;
+  EXPECT_EQ(pipe.update(Pose2D{}, 0.0).status, ReachStatus::kNoMap);
+  // Data length other than width x height.
+  OccupancyGrid bad = makeGrid(10, 10, kFree);
+  bad.data.resize(99);
+  EXPECT_FALSE(pipe.setMap(bad, err));
+  EXPECT_NE(err.find("99"), std::string::npos) << err;
+  // All unknown: a valid map with no frontier.
+  ASSERT_TRUE(pipe.setMap(makeGrid(10, 10, kUnknown), err));
+  FrontierResult r = pipe.update(Pose2D{0.5, 0.5, 0.0}, 0.0);
+  EXPECT_TRUE(r.frontiers.empty());
+  EXPECT_EQ(r.selected, -1);
+  // Robot outside the map, inside an obstacle, NaN.
+  OccupancyGrid g = makeGrid(20, 20, kFree);
+  fillRect(g, 15, 0, 19, 19, kUnknown);
+  fillRect(g, 2, 2, 8, 8, kOccupied);
+  ASSERT_TRUE(pipe.setMap(g, err));
+  r = pipe.update(Pose2D{-5.0, 1.0, 0.0}, 0.0);
+  EXPECT_EQ(r.status, ReachStatus::kPoseOutsideMap);
+  EXPECT_NE(r.message.find("-5"), std::string::npos) << r.message;
+  EXPECT_EQ(r.selected, -1);
+  for (const Frontier& f : r.frontiers)
+    EXPECT_FALSE(f.reachable);
+  r = pipe.update(at(g, 5, 5), 0.0);
+  EXPECT_EQ(r.status, ReachStatus::kPoseInObstacle);
+  EXPECT_EQ(r.selected, -1);
+  r = pipe.update(Pose2D{std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0}, 0.0);
+  EXPECT_EQ(r.status, ReachStatus::kPoseNotFinite);
+  // And a sane pose still works afterwards.
+  r = pipe.update(at(g, 11, 12), 0.0);
+  EXPECT_EQ(r.status, ReachStatus::kOk);
+  EXPECT_EQ(r.selected, 0);
+}
+
+TEST(Gain, MoreUnknownVisibleMeansMoreGain)
+{
+  // Two frontiers at equal distance: one opens onto a big unknown hall, the other onto a 1-cell
+  // deep unknown niche closed by a wall.
+  // The room spans x = 3.1..8.9 m, wider than the sensor range, so the niche cannot see the hall.
+  OccupancyGrid g = makeGrid(120, 40, kUnknown);
+  fillRect(g, 30, 0, 90, 39, kOccupied);
+  fillRect(g, 31, 1, 89, 38, kFree);
+  fillRect(g, 30, 15, 30, 24, kFree);  // opening to the left hall (x < 30, all unknown)
+  fillRect(g, 90, 15, 90, 24, kUnknown);
+  fillRect(g, 91, 14, 91, 25, kOccupied);
+  FrontierParams p = smallRobot();
+  p.min_distance = 0.0;
+  p.sensor_range = 2.5;
+  FrontierPipeline pipe(p);
+  std::string err;
+  ASSERT_TRUE(pipe.setMap(g, err));
+  Pose2D robot = at(g, 60, 20);
+  robot.yaw = M_PI;  // facing the hall, so that heading change does not decide
+  const FrontierResult r = pipe.update(robot, 0.0);
+  ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+  const Frontier* hall = nullptr;
+  const Frontier* niche = nullptr;
+  for (const Frontier& f : r.frontiers)
+    (f.centroid_x < 6.0 ? hall : niche) = &f;
+  ASSERT_TRUE(hall && niche);
+  EXPECT_TRUE(hall->reachable && niche->reachable);
+  EXPECT_GT(hall->information_gain, 5 * niche->information_gain);
+  EXPECT_LE(niche->information_gain, 12.0);  // at most the niche's 10 cells (+ wall ends)
+  ASSERT_GE(r.selected, 0);
+  EXPECT_EQ(&r.frontiers[r.selected], hall);  // the combined cost prefers the hall
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

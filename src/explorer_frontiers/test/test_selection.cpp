@@ -1,0 +1,189 @@
+// Goal selection: cost functions (table-driven), strategies, distance threshold, blacklist and
+// hysteresis, on hand-made frontiers with known reachability and gain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "explorer_frontiers/frontier_selection.h"
+
+using explorer_core::Pose2D;
+using namespace explorer_frontiers;
+
+namespace
+{
+Frontier frontierAt(double x, double y, double path, double gain = 0.0, std::size_t size = 10)
+{
+  Frontier f;
+  f.viewpoint = {x, y, 0.0};
+  f.centroid_x = x;
+  f.centroid_y = y;
+  f.reachable = path >= 0.0;
+  f.path_distance = path;
+  f.information_gain = gain;
+  f.cells.resize(size);
+  return f;
+}
+
+FrontierParams withStrategy(const std::string& s)
+{
+  FrontierParams p;
+  p.strategy = s;
+  p.min_distance = 0.0;
+  p.hysteresis_margin = 0.0;
+  return p;
+}
+
+constexpr double kRes = 0.1;  // gain cells -> 0.01 m^2 each
+}  // namespace
+
+TEST(Cost, HeadingChangeTable)
+{
+  struct Row
+  {
+    Pose2D robot;
+    double x, y, want;
+  };
+  const Row rows[] = {
+      {{0, 0, 0}, 1, 0, 0.0},          {{0, 0, 0}, 0, 1, M_PI / 2},      {{0, 0, 0}, -1, 0, M_PI},
+      {{0, 0, M_PI}, 1, 0, M_PI},      {{0, 0, 3.0}, -1, -0.01, 0.15},   {{1, 1, 0}, 1, 1, 0.0},
+      {{0, 0, -M_PI / 2}, 0, 1, M_PI},
+  };
+  for (const Row& r : rows)
+    EXPECT_NEAR(headingChange(r.robot, r.x, r.y), r.want, 0.01) << r.x << "," << r.y << " yaw " << r.robot.yaw;
+}
+
+TEST(Cost, CombinedCostTable)
+{
+  FrontierParams p;
+  p.w_dist = 2.0;
+  p.w_orient = 0.5;
+  p.w_gain = 0.1;
+  p.w_size = 0.3;
+  EXPECT_NEAR(combinedCost(p, 3.0, 1.0, 10.0, 2.0), 6.0 + 0.5 - 1.0 - 0.6, 1e-12);
+  EXPECT_NEAR(combinedCost(p, 0.0, 0.0, 0.0, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(strategyCost(p, Strategy::kNearest, 3.0, 1.0, 10.0, 2.0), 3.0, 1e-12);
+  EXPECT_NEAR(strategyCost(p, Strategy::kFarthest, 3.0, 1.0, 10.0, 2.0), -3.0, 1e-12);
+}
+
+TEST(Strategies, EachPicksTheExpectedFrontier)
+{
+  // Robot at the origin facing +x. A: near, behind the robot, little gain. B: far ahead, little
+  // gain. C: middle distance, ahead, large gain.
+  const Pose2D robot{0, 0, 0};
+  auto make = [] {
+    return std::vector<Frontier>{frontierAt(-2, 0, 2.0, 10), frontierAt(9, 0, 9.0, 10), frontierAt(4, 0, 4.0, 3000)};
+  };
+  struct Row
+  {
+    const char* strategy;
+    double want_x;
+  };
+  for (const Row& r : {Row{"nearest", -2}, Row{"farthest", 9}, Row{"combined", 4}})
+  {
+    FrontierSelector sel(withStrategy(r.strategy));
+    auto fs = make();
+    const int i = sel.select(fs, robot, kRes, 0.0);
+    ASSERT_EQ(i, 0) << r.strategy;
+    EXPECT_NEAR(fs[0].viewpoint.x, r.want_x, 1e-12) << r.strategy;
+    // Ranked by cost.
+    for (std::size_t k = 1; k < fs.size(); ++k)
+      EXPECT_LE(fs[k - 1].cost, fs[k].cost) << r.strategy;
+  }
+}
+
+TEST(Strategies, UnreachableNeverSelected)
+{
+  FrontierSelector sel(withStrategy("nearest"));
+  std::vector<Frontier> fs{frontierAt(1, 0, -1.0), frontierAt(5, 0, 5.0)};
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 5.0, 1e-12);
+  EXPECT_FALSE(fs[1].reachable);
+  std::vector<Frontier> none{frontierAt(1, 0, -1.0)};
+  EXPECT_EQ(sel.select(none, Pose2D{}, kRes, 0.0), -1);
+}
+
+TEST(DistanceThreshold, FartherPreferredAllConsideredWhenNone)
+{
+  FrontierParams p = withStrategy("nearest");
+  p.min_distance = 1.5;
+  {
+    FrontierSelector sel(p);
+    std::vector<Frontier> fs{frontierAt(0.5, 0, 0.5), frontierAt(3, 0, 3.0), frontierAt(2, 0, 2.0)};
+    ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].path_distance, 2.0, 1e-12);  // nearest beyond the threshold
+    EXPECT_NEAR(fs[2].path_distance, 0.5, 1e-12);  // the close one ranks last
+  }
+  {
+    FrontierSelector sel(p);
+    std::vector<Frontier> fs{frontierAt(1.0, 0, 1.0), frontierAt(0.5, 0, 0.5)};
+    ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].path_distance, 0.5, 1e-12);  // none beyond: all compete
+  }
+}
+
+TEST(Blacklist, HonouredUntilExpiryAndCleared)
+{
+  FrontierSelector sel(withStrategy("nearest"));
+  auto make = [] { return std::vector<Frontier>{frontierAt(2, 0, 2.0), frontierAt(5, 0, 5.0)}; };
+  sel.blacklist().add(2.1, 0.1, 0.5, 10.0, 100.0);  // until t = 110
+  auto fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 105.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 5.0, 1e-12);
+  EXPECT_TRUE(fs[1].blacklisted);
+  sel.resetHysteresis();
+  fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 111.0), 0);  // expired
+  EXPECT_NEAR(fs[0].viewpoint.x, 2.0, 1e-12);
+  EXPECT_TRUE(sel.blacklist().entries().empty());
+  // Forever (duration 0), outside the radius does not count, clear() empties.
+  sel.blacklist().add(2.0, 0.0, 0.5, 0.0, 0.0);
+  sel.blacklist().add(5.0, 0.6, 0.5, 0.0, 0.0);
+  sel.resetHysteresis();
+  fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 1e9), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 5.0, 1e-12);
+  // Everything blacklisted: no goal.
+  sel.blacklist().add(5.0, 0.0, 0.1, 0.0, 0.0);
+  fs = make();
+  EXPECT_EQ(sel.select(fs, Pose2D{}, kRes, 1e9), -1);
+  sel.blacklist().clear();
+  sel.resetHysteresis();
+  fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 1e9), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 2.0, 1e-12);
+}
+
+TEST(Hysteresis, NearEqualFrontiersDoNotFlip)
+{
+  FrontierParams p = withStrategy("nearest");
+  p.hysteresis_margin = 0.5;
+  p.hysteresis_radius = 0.5;
+  FrontierSelector sel(p);
+  // Update 1: A (3.0) beats B (3.2).
+  std::vector<Frontier> fs{frontierAt(3, 0, 3.0), frontierAt(0, 3.2, 3.2)};
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 3.0, 1e-12);
+  // Update 2: the map moved A's viewpoint a little and B is now slightly cheaper: A stays.
+  fs = {frontierAt(3.1, 0, 3.3), frontierAt(0, 3.2, 3.1)};
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 1.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 3.1, 1e-12);
+  // Update 3: B is now much better (by more than the margin): switch.
+  fs = {frontierAt(3.1, 0, 3.3), frontierAt(0, 2.5, 2.5)};
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 2.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.y, 2.5, 1e-12);
+  // Without hysteresis the near-equal case flips.
+  p.hysteresis_margin = 0.0;
+  FrontierSelector plain(p);
+  fs = {frontierAt(3, 0, 3.0), frontierAt(0, 3.2, 3.2)};
+  plain.select(fs, Pose2D{}, kRes, 0.0);
+  fs = {frontierAt(3.1, 0, 3.3), frontierAt(0, 3.2, 3.1)};
+  plain.select(fs, Pose2D{}, kRes, 1.0);
+  EXPECT_NEAR(fs[0].viewpoint.y, 3.2, 1e-12);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

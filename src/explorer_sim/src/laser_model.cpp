@@ -1,0 +1,52 @@
+#include "explorer_sim/laser_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace explorer_sim
+{
+LaserModel::LaserModel(const LaserConfig& config, uint32_t seed)
+  : config_(config), rng_(seed), noise_(0.0, config.noise_stddev > 0.0 ? config.noise_stddev : 1.0)
+{
+  const bool full_circle = config.fov >= 2.0 * M_PI - 1e-9;
+  if (full_circle)
+  {
+    increment_ = 2.0 * M_PI / config.beams;
+    angle_min_ = -M_PI;
+  }
+  else
+  {
+    increment_ = config.beams > 1 ? config.fov / (config.beams - 1) : 0.0;
+    angle_min_ = -0.5 * config.fov;
+  }
+}
+
+void LaserModel::scan(const World& world, const explorer_core::Pose2D& laser_pose, std::vector<float>& ranges)
+{
+  ranges.resize(static_cast<std::size_t>(config_.beams));
+  const float no_return =
+      config_.no_return_as_range_max ? static_cast<float>(config_.range_max) : std::numeric_limits<float>::infinity();
+  const bool noisy = config_.noise_stddev > 0.0;
+  const explorer_core::DistanceRayCaster& caster = world.caster();
+  for (int i = 0; i < config_.beams; ++i)
+  {
+    const double angle = laser_pose.yaw + angle_min_ + i * increment_;
+    const explorer_core::RayHit hit = caster.cast(laser_pose.x, laser_pose.y, angle, config_.range_max);
+    float r;
+    if (!hit.hit)
+      r = no_return;
+    else if (hit.range < config_.range_min)
+      r = -std::numeric_limits<float>::infinity();
+    else
+    {
+      double d = hit.range;
+      if (noisy)
+        d = std::clamp(d + noise_(rng_), config_.range_min, config_.range_max);
+      r = static_cast<float>(d);
+    }
+    ranges[static_cast<std::size_t>(i)] = r;
+  }
+}
+
+}  // namespace explorer_sim

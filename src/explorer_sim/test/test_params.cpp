@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+#include <type_traits>
+
+#include "explorer_sim/params.h"
+
+using explorer_sim::SimulatorParams;
+
+namespace
+{
+/// Reads `file` through readParams, as the nodelet does from the parameter server; returns the
+/// YAML keys that no parameter consumed.
+std::set<std::string> loadYaml(const std::string& file, SimulatorParams& p)
+{
+  const YAML::Node node = YAML::LoadFile(file);
+  std::set<std::string> unknown;
+  for (const auto& kv : node)
+    unknown.insert(kv.first.as<std::string>());
+  explorer_sim::readParams(
+      [&](const char* name, auto& value) {
+        if (node[name])
+          value = node[name].as<std::decay_t<decltype(value)>>();
+        unknown.erase(name);
+      },
+      p);
+  return unknown;
+}
+}  // namespace
+
+TEST(Params, ShippedConfigsLoadAndValidate)
+{
+  SimulatorParams p;
+  const auto unknown = loadYaml(SIM_CONFIG, p);
+  EXPECT_TRUE(unknown.empty()) << "unknown key in sim.yaml: " << *unknown.begin();
+  EXPECT_EQ(p.validate(), "");
+  EXPECT_EQ(p.laser_beams, 360);
+  EXPECT_EQ(p.laser_fov_deg, 360.0);
+  // The robot profile is loaded into the same namespace; its sim keys must validate too.
+  loadYaml(PROFILE_CONFIG, p);
+  EXPECT_EQ(p.validate(), "");
+  EXPECT_EQ(p.robot_radius, 0.177);
+}
+
+TEST(Params, BadValuesAreNamed)
+{
+  SimulatorParams p;
+  EXPECT_EQ(p.validate(), "");
+  p.laser_range_max = 0.1;
+  EXPECT_NE(p.validate().find("laser_range_max = 0.1"), std::string::npos) << p.validate();
+  p = SimulatorParams();
+  p.odom_origin = "moon";
+  EXPECT_NE(p.validate().find("odom_origin"), std::string::npos);
+  p = SimulatorParams();
+  p.scan_rate = 500.0;
+  EXPECT_NE(p.validate().find("scan_rate"), std::string::npos);
+  p = SimulatorParams();
+  p.robot_radius = -1.0;
+  EXPECT_NE(p.validate().find("robot_radius"), std::string::npos);
+  p = SimulatorParams();
+  p.base_frame = "";
+  EXPECT_NE(p.validate().find("base_frame"), std::string::npos);
+  p = SimulatorParams();
+  p.speed_factor = -2.0;
+  EXPECT_NE(p.validate().find("speed_factor"), std::string::npos);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

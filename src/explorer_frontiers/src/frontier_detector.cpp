@@ -264,6 +264,7 @@ void FrontierDetector::splitAndEmit(std::vector<Cell>& cells, std::vector<Fronti
     return;
   }
   Frontier f;
+  f.id = static_cast<uint32_t>(out.size());
   f.bbox_min = lo;
   f.bbox_max = hi;
   f.centroid_x = g.origin_x + (mx + 0.5) * g.resolution;

@@ -17,6 +17,13 @@ void Blacklist::prune(double now)
                  entries_.end());
 }
 
+void Blacklist::removeNear(double x, double y, double radius)
+{
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
+                                [&](const Entry& e) { return std::hypot(x - e.x, y - e.y) <= radius; }),
+                 entries_.end());
+}
+
 bool Blacklist::contains(double x, double y, double now) const
 {
   for (const Entry& e : entries_)
@@ -61,6 +68,29 @@ int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_co
     for (int& gr : group)
       if (gr == 1)
         gr = 0;
+  // Hysteresis as a cost bonus for the frontier that continues the previous goal, so that the
+  // published costs agree with the ranking.
+  if (has_previous_)
+  {
+    std::size_t keep = frontiers.size();
+    double keep_d = params_.hysteresis_radius;
+    for (std::size_t i = 0; i < frontiers.size(); ++i)
+    {
+      if (group[i] >= 2)
+        continue;
+      const double d = std::hypot(frontiers[i].viewpoint.x - previous_x_, frontiers[i].viewpoint.y - previous_y_);
+      if (d <= keep_d)
+      {
+        keep_d = d;
+        keep = i;
+      }
+    }
+    if (keep < frontiers.size())
+      frontiers[keep].cost -= params_.hysteresis_margin;
+  }
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+    if (group[i] == 2)
+      frontiers[i].cost = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> order(frontiers.size());
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = i;
@@ -77,27 +107,6 @@ int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_co
       ranked.push_back(std::move(frontiers[i]));
     frontiers.swap(ranked);
     return -1;
-  }
-  // Hysteresis: keep the frontier that continues the previous goal while it stays nearly as good.
-  if (has_previous_)
-  {
-    const std::size_t best = order[0];
-    std::size_t keep = order.size();
-    double keep_d = params_.hysteresis_radius;
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-      const std::size_t i = order[k];
-      if (group[i] != group[best])
-        break;
-      const double d = std::hypot(frontiers[i].viewpoint.x - previous_x_, frontiers[i].viewpoint.y - previous_y_);
-      if (d <= keep_d)
-      {
-        keep_d = d;
-        keep = k;
-      }
-    }
-    if (keep < order.size() && frontiers[order[keep]].cost <= frontiers[best].cost + params_.hysteresis_margin)
-      std::rotate(order.begin(), order.begin() + keep, order.begin() + keep + 1);
   }
   std::vector<Frontier> ranked;
   ranked.reserve(frontiers.size());

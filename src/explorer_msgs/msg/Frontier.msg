@@ -9,4 +9,5 @@ float64 path_distance               # grid path length from the robot [m]; -1 wh
 float64 heading_change              # |turn| the robot needs to face the viewpoint [rad]
 float64 cost                        # selection cost (lower is better)
 bool reachable
+bool blacklisted                    # near a goal that failed recently: never selected
 geometry_msgs/Point[] cells         # the cluster's cell centres (only when publish_cells is set)

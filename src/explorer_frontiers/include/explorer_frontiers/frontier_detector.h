@@ -18,6 +18,7 @@ namespace explorer_frontiers
  */
 struct Frontier
 {
+  uint32_t id{0};                          ///< index in detection order, stable for one map
   std::vector<explorer_core::Cell> cells;  ///< the cluster's frontier cells
   explorer_core::Cell bbox_min;            ///< inclusive bounding box of the cells
   explorer_core::Cell bbox_max;

@@ -63,6 +63,8 @@ public:
   /// @param duration [s]; 0 (or less) means forever
   void add(double x, double y, double radius, double duration, double now);
   void clear() { entries_.clear(); }
+  /// Removes the entries whose centre lies within `radius` [m] of (x, y) (a goal was reached there).
+  void removeNear(double x, double y, double radius);
   /// Drops entries whose expiry is before `now`.
   void prune(double now);
   /// True when (x, y) lies within an entry that has not expired at `now`.
@@ -77,8 +79,9 @@ private:
  * Ranks frontiers and picks the goal greedily (as the paper): reachable, non-blacklisted
  * frontiers whose path distance is at least min_distance come first, all reachable ones when none
  * is; within a group they are ordered by the strategy's cost. Hysteresis: the frontier nearest to
- * the previous goal (within hysteresis_radius) stays selected unless the best one is cheaper by
- * more than hysteresis_margin, so near-equal frontiers do not alternate on every map update.
+ * the previous goal (within hysteresis_radius) gets hysteresis_margin off its cost, so it stays
+ * selected unless another is cheaper by more than that, and near-equal frontiers do not alternate
+ * on every map update. Blacklisted and unreachable frontiers get cost +inf.
  */
 class FrontierSelector
 {

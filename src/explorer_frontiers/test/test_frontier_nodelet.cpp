@@ -1,0 +1,193 @@
+// rostest of FrontierNodelet: publishes a synthetic map and a static tf, then checks that the
+// FrontierArray holds the expected frontiers and that ~get_frontiers and ~blacklist answer.
+#include <explorer_msgs/BlacklistGoal.h>
+#include <explorer_msgs/FrontierArray.h>
+#include <explorer_msgs/GetFrontiers.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+
+namespace
+{
+constexpr double kRes = 0.05;
+constexpr int kW = 120, kH = 60;
+
+/// Two rooms 2.4 m deep, split by a wall at x = 2.95..3.05 m; each opens to unknown space at
+/// its top (y = 2.7 m). The robot is at (1.0, 1.0) in the left room.
+nav_msgs::OccupancyGrid makeMap()
+{
+  nav_msgs::OccupancyGrid m;
+  m.header.frame_id = "map";
+  m.info.resolution = kRes;
+  m.info.width = kW;
+  m.info.height = kH;
+  m.info.origin.orientation.w = 1.0;
+  m.data.assign(kW * kH, -1);
+  auto set = [&](int x, int y, int8_t v) { m.data[y * kW + x] = v; };
+  for (int y = 0; y < 54; ++y)
+    for (int x = 0; x < kW; ++x)
+    {
+      const bool wall = x == 0 || x == kW - 1 || y == 0 || (x >= 59 && x <= 60);
+      set(x, y, wall ? 100 : 12);  // 12: a SLAM map's "probably free"
+    }
+  return m;
+}
+
+class NodeletTest : public testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now();
+    t.header.frame_id = "map";
+    t.child_frame_id = "base_footprint";
+    t.transform.translation.x = 1.0;
+    t.transform.translation.y = 1.0;
+    t.transform.rotation.w = 1.0;
+    tf_.sendTransform(t);
+    sub_ = nh_.subscribe("/frontiers/frontiers", 1, &NodeletTest::onFrontiers, this);
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("/test_map", 1, true);
+  }
+
+  void onFrontiers(const explorer_msgs::FrontierArray::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_ = msg;
+  }
+
+  /// Waits until a FrontierArray with a selected goal arrives (the tf may come after the map).
+  explorer_msgs::FrontierArray::ConstPtr waitForSelected(double timeout)
+  {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::ok() && ros::WallTime::now() < end)
+    {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (last_ && last_->selected >= 0)
+          return last_;
+        last_.reset();
+      }
+      map_pub_.publish(makeMap());
+      ros::WallDuration(0.3).sleep();
+    }
+    return nullptr;
+  }
+
+  ros::NodeHandle nh_;
+  tf2_ros::StaticTransformBroadcaster tf_;
+  ros::Subscriber sub_;
+  ros::Publisher map_pub_;
+  std::mutex mutex_;
+  explorer_msgs::FrontierArray::ConstPtr last_;
+};
+
+TEST_F(NodeletTest, FrontiersServicesAndBadInput)
+{
+  const auto fa = waitForSelected(20.0);
+  ASSERT_TRUE(fa) << "no FrontierArray with a selected goal on /frontiers/frontiers";
+  EXPECT_EQ(fa->header.frame_id, "map");
+  EXPECT_EQ(fa->strategy, "combined");
+  // The two top openings (x 0.05..2.95 m and 3.05..5.95 m) give frontiers: split into pieces of
+  // at most max_frontier_extent (3 m); the right room's are unreachable.
+  ASSERT_GE(fa->frontiers.size(), 2u);
+  ASSERT_EQ(fa->selected, 0);
+  std::size_t left = 0, right = 0;
+  for (const auto& f : fa->frontiers)
+  {
+    EXPECT_NEAR(f.centroid.y, 53 * kRes + kRes / 2, 1e-6);  // the top free row, y index 53
+    EXPECT_EQ(f.cells.size(), f.size);                     // publish_cells is on
+    if (f.centroid.x < 3.0)
+    {
+      ++left;
+      EXPECT_TRUE(f.reachable);
+      EXPECT_GT(f.path_distance, 1.0);
+      EXPECT_NEAR(std::abs(2 * std::atan2(f.viewpoint.orientation.z, f.viewpoint.orientation.w)), M_PI / 2, 1e-6);
+    }
+    else
+    {
+      ++right;
+      EXPECT_FALSE(f.reachable);
+      EXPECT_EQ(f.path_distance, -1.0);
+    }
+  }
+  EXPECT_GE(left, 1u);
+  EXPECT_GE(right, 1u);
+  EXPECT_LT(fa->frontiers[0].centroid.x, 3.0);
+  EXPECT_EQ(fa->frontier_cells, 100u);  // row 53, x 5..54 and 65..114: 4 cells clear of each wall
+
+  ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
+  ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
+  ASSERT_TRUE(get.waitForExistence(ros::Duration(10.0)));
+  ASSERT_TRUE(bl.waitForExistence(ros::Duration(10.0)));
+  explorer_msgs::GetFrontiers g;
+  ASSERT_TRUE(get.call(g));
+  EXPECT_TRUE(g.response.success) << g.response.message;
+  ASSERT_EQ(g.response.frontiers.selected, 0);
+  const auto best = g.response.frontiers.frontiers[0];
+
+  // Blacklist every reachable viewpoint (the left room): no goal is left.
+  for (const auto& f : g.response.frontiers.frontiers)
+    if (f.reachable)
+    {
+      explorer_msgs::BlacklistGoal b;
+      b.request.position = f.viewpoint.position;
+      b.request.radius = 0.2;
+      b.request.duration = 0.0;
+      ASSERT_TRUE(bl.call(b));
+      EXPECT_TRUE(b.response.success) << b.response.message;
+    }
+  ASSERT_TRUE(get.call(g));
+  EXPECT_EQ(g.response.frontiers.selected, -1);
+  for (const auto& f : g.response.frontiers.frontiers)
+    EXPECT_TRUE(!f.reachable || f.blacklisted);
+
+  // Clearing near the best goal makes it selectable again.
+  explorer_msgs::BlacklistGoal clear;
+  clear.request.clear = true;
+  clear.request.position = best.viewpoint.position;
+  clear.request.radius = 0.1;
+  ASSERT_TRUE(bl.call(clear));
+  ASSERT_TRUE(get.call(g));
+  ASSERT_EQ(g.response.frontiers.selected, 0);
+  EXPECT_NEAR(g.response.frontiers.frontiers[0].viewpoint.position.x, best.viewpoint.position.x, 1e-9);
+  clear.request.radius = 0.0;  // everything
+  ASSERT_TRUE(bl.call(clear));
+
+  // A bad blacklist request is refused with a message, not a crash.
+  explorer_msgs::BlacklistGoal bad;
+  bad.request.position.x = std::numeric_limits<double>::quiet_NaN();
+  bad.request.radius = 0.5;
+  ASSERT_TRUE(bl.call(bad));
+  EXPECT_FALSE(bad.response.success);
+  EXPECT_FALSE(bad.response.message.empty());
+
+  // A malformed map (data length other than width x height) is dropped; the nodelet keeps the
+  // last good map and keeps answering.
+  nav_msgs::OccupancyGrid broken = makeMap();
+  broken.data.resize(100);
+  map_pub_.publish(broken);
+  ros::WallDuration(0.5).sleep();
+  ASSERT_TRUE(get.call(g));
+  EXPECT_TRUE(g.response.success) << g.response.message;
+  EXPECT_EQ(g.response.frontiers.selected, 0);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_frontier_nodelet");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  return rc;
+}

@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.10)
+project(explorer_mapping)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+set(CATKIN_DEPS explorer_core explorer_msgs explorer_ros roscpp nodelet pluginlib message_filters tf2_ros
+  geometry_msgs nav_msgs sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelet
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# ROS-free core: links explorer_core only.
+add_library(${PROJECT_NAME} src/log_odds_mapper.cpp src/node_params.cpp)
+target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES})
+
+add_library(${PROJECT_NAME}_nodelet src/mapping_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+
+# Benchmark (not a test): scripts/bench.d/mapper runs it.
+add_executable(bench_mapper src/bench_mapper.cpp)
+target_link_libraries(bench_mapper ${PROJECT_NAME})
+
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet bench_mapper
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(yaml-cpp REQUIRED)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_log_odds_mapper test/test_log_odds_mapper.cpp)
+  target_link_libraries(test_log_odds_mapper ${PROJECT_NAME})
+  catkin_add_gtest(test_config test/test_config.cpp)
+  target_compile_definitions(test_config PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_config ${PROJECT_NAME} yaml-cpp)
+  catkin_add_gtest(test_office_mapping test/test_office_mapping.cpp)
+  target_compile_definitions(test_office_mapping PRIVATE MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
+  target_link_libraries(test_office_mapping ${PROJECT_NAME} yaml-cpp)
+  add_rostest(test/bag_mapping.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
+endif()

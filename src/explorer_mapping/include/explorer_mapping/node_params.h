@@ -1,0 +1,36 @@
+// Parameters of the mapping nodelet's ROS side (frames, rates, paths). No ROS here, so that the
+// config test can load them from YAML through the same loader.
+#pragma once
+
+#include <string>
+
+namespace explorer_mapping
+{
+struct MappingNodeParams
+{
+  std::string map_frame{"map"};    ///< frame of the published map (robot profile key)
+  std::string odom_frame{"odom"};  ///< odometry frame (robot profile key)
+  /// true: this mapper is the map source and publishes map -> odom as a static identity, and the
+  /// laser pose is looked up in odom_frame; false: a SLAM or localizer provides map -> odom and the
+  /// laser pose is looked up in map_frame.
+  bool publish_map_to_odom{true};
+  double map_rate{2.0};           ///< /map and map_metadata publications per second [Hz], when changed
+  int scan_queue_size{100};       ///< scans held while waiting for tf (bag playback bursts)
+  std::string save_path{"map"};   ///< default base path of ~save_map (<path>.pgm + <path>.yaml)
+
+  bool validate(std::string* why = nullptr) const;
+};
+
+/// Reads every MappingNodeParams field through `get(key, value&)` (untouched when absent).
+template <class Get>
+void readParams(Get&& get, MappingNodeParams& p)
+{
+  get("map_frame", p.map_frame);
+  get("odom_frame", p.odom_frame);
+  get("publish_map_to_odom", p.publish_map_to_odom);
+  get("map_rate", p.map_rate);
+  get("scan_queue_size", p.scan_queue_size);
+  get("save_path", p.save_path);
+}
+
+}  // namespace explorer_mapping

@@ -1,0 +1,223 @@
+// ROS interface of the log-odds mapper: scan + tf in, latched map out, map -> odom, ~save_map.
+#include <explorer_msgs/SaveMap.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <message_filters/subscriber.h>
+#include <nav_msgs/MapMetaData.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "explorer_core/map_io.h"
+#include "explorer_mapping/log_odds_mapper.h"
+#include "explorer_mapping/node_params.h"
+#include "explorer_ros/conversions.h"
+#include "explorer_ros/tf_pose.h"
+
+namespace explorer_mapping
+{
+namespace
+{
+constexpr char kScanTopic[] = "scan";
+constexpr char kMapTopic[] = "map";
+constexpr char kMetadataTopic[] = "map_metadata";
+constexpr char kSaveService[] = "save_map";
+constexpr double kWarnPeriod = 5.0;  // [s] between repeated warnings
+}  // namespace
+
+class MappingNodelet : public nodelet::Nodelet
+{
+public:
+  ~MappingNodelet() override
+  {
+    timer_.stop();
+    filter_.reset();  // before the subscriber and the buffer it refers to
+    scan_sub_.unsubscribe();
+  }
+
+private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    MapperParams mp;
+    readParams([&](const char* key, auto& v) { pnh.param(key, v, v); }, mp);
+    readParams([&](const char* key, auto& v) { pnh.param(key, v, v); }, params_);
+    std::string why;
+    if (!params_.validate(&why))
+    {
+      NODELET_FATAL("mapping: %s", why.c_str());
+      throw std::invalid_argument("mapping: " + why);
+    }
+    try
+    {
+      mapper_ = std::make_unique<LogOddsMapper>(mp);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+    pose_frame_ = params_.publish_map_to_odom ? params_.odom_frame : params_.map_frame;
+
+    tf_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
+    if (params_.publish_map_to_odom)
+    {
+      static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time::now();
+      t.header.frame_id = params_.map_frame;
+      t.child_frame_id = params_.odom_frame;
+      t.transform.rotation.w = 1.0;
+      static_broadcaster_->sendTransform(t);
+    }
+
+    map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>(kMapTopic, 1, true);
+    metadata_pub_ = nh.advertise<nav_msgs::MapMetaData>(kMetadataTopic, 1, true);
+    save_srv_ = pnh.advertiseService(kSaveService, &MappingNodelet::saveMap, this);
+
+    // The filter holds each scan until tf can place its frame in pose_frame_ at the scan's stamp,
+    // which is what makes bag playback (tf slightly behind the scans) work.
+    scan_sub_.subscribe(nh, kScanTopic, static_cast<uint32_t>(params_.scan_queue_size));
+    filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(
+        scan_sub_, *tf_, pose_frame_, static_cast<uint32_t>(params_.scan_queue_size), nh);
+    filter_->registerCallback(&MappingNodelet::scanCallback, this);
+    filter_->registerFailureCallback(
+        [this](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::FilterFailureReason r) { tfFailure(m, r); });
+    timer_ = nh.createTimer(ros::Duration(1.0 / params_.map_rate), &MappingNodelet::publishTimer, this);
+
+    const auto& g = mapper_->geometry();
+    NODELET_INFO("mapping: %s map %s, laser pose from %s, %s map -> %s, publishing %s at %.1f Hz",
+                 mp.grow ? "growing" : "fixed", g.describe().c_str(), pose_frame_.c_str(),
+                 params_.publish_map_to_odom ? "publishing" : "expecting", params_.odom_frame.c_str(),
+                 map_pub_.getTopic().c_str(), params_.map_rate);
+  }
+
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+  {
+    scan_.angle_min = msg->angle_min;
+    scan_.angle_max = msg->angle_max;
+    scan_.angle_increment = msg->angle_increment;
+    scan_.range_min = msg->range_min;
+    scan_.range_max = msg->range_max;
+    scan_.ranges.assign(msg->ranges.begin(), msg->ranges.end());
+    std::string why;
+    if (!checkScan(scan_, &why))
+    {
+      NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: dropping scan from '%s' at %.3f: %s", msg->header.frame_id.c_str(),
+                            msg->header.stamp.toSec(), why.c_str());
+      return;
+    }
+    explorer_core::Pose2D pose;
+    if (!explorer_ros::lookupPose2D(*tf_, pose_frame_, msg->header.frame_id, msg->header.stamp, pose, why))
+    {
+      NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: dropping scan at %.3f: %s", msg->header.stamp.toSec(), why.c_str());
+      return;
+    }
+    IntegrationStats stats;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (msg->header.stamp < last_stamp_)
+        NODELET_WARN_THROTTLE(kWarnPeriod,
+                              "mapping: scan stamp %.3f is older than the last one %.3f (time jumped back?); tf "
+                              "keeps its newer data, so restart the mapper after a bag loop or sim restart",
+                              msg->header.stamp.toSec(), last_stamp_.toSec());
+      stats = mapper_->integrate(pose, scan_);
+      last_stamp_ = msg->header.stamp;
+      changed_ = true;
+    }
+    if (stats.grew)
+      NODELET_INFO("mapping: map grew to %s", mapper_->geometry().describe().c_str());
+    if (stats.clipped)
+      NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: beams from (%.2f, %.2f) leave the map bounds and were cut", pose.x,
+                            pose.y);
+    if (stats.hits + stats.truncated + stats.no_return_cleared == 0)
+      NODELET_WARN_THROTTLE(kWarnPeriod,
+                            "mapping: scan at %.3f has no usable beam (%d NaN or below range_min %.3f, %d without "
+                            "return)",
+                            msg->header.stamp.toSec(), stats.invalid, msg->range_min, stats.no_return_skipped);
+  }
+
+  void tfFailure(const sensor_msgs::LaserScan::ConstPtr& msg, tf2_ros::FilterFailureReason reason)
+  {
+    const char* what = reason == tf2_ros::filter_failure_reasons::OutTheBack ?
+                           "older than the tf buffer" :
+                           (reason == tf2_ros::filter_failure_reasons::EmptyFrameID ? "empty frame_id" :
+                                                                                      "tf not available in time");
+    NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: dropping scan at %.3f: no transform %s -> '%s' (%s)",
+                          msg->header.stamp.toSec(), pose_frame_.c_str(), msg->header.frame_id.c_str(), what);
+  }
+
+  void publishTimer(const ros::TimerEvent&)
+  {
+    auto map = boost::make_shared<nav_msgs::OccupancyGrid>();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!changed_)
+        return;
+      mapper_->exportInto(grid_);
+      changed_ = false;
+      explorer_ros::toRos(grid_, *map);
+      map->header.stamp = last_stamp_;
+    }
+    map->header.frame_id = params_.map_frame;
+    map->info.map_load_time = map->header.stamp;
+    map_pub_.publish(nav_msgs::OccupancyGrid::ConstPtr(map));
+    metadata_pub_.publish(map->info);
+  }
+
+  bool saveMap(explorer_msgs::SaveMap::Request& req, explorer_msgs::SaveMap::Response& res)
+  {
+    const std::string path = req.path.empty() ? params_.save_path : req.path;
+    explorer_core::OccupancyGrid grid;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      mapper_->exportInto(grid_);
+      changed_ = true;  // the dirty box is spent; make the next timer publish anyway
+      grid = grid_;
+    }
+    std::string error;
+    res.success = explorer_core::saveMap(grid, path, explorer_core::OccupancyThresholds{}, error);
+    res.message = res.success ? "saved " + path + ".pgm and " + path + ".yaml (" + grid.geometry.describe() + ")" :
+                                error;
+    if (res.success)
+      NODELET_INFO("mapping: %s", res.message.c_str());
+    else
+      NODELET_ERROR("mapping: saving the map to %s failed: %s", path.c_str(), error.c_str());
+    return true;
+  }
+
+  MappingNodeParams params_;
+  std::string pose_frame_;
+  std::mutex mutex_;  // guards mapper_, grid_, changed_, last_stamp_
+  std::unique_ptr<LogOddsMapper> mapper_;
+  explorer_core::OccupancyGrid grid_;  // last export, updated in its dirty box only
+  bool changed_{false};
+  ros::Time last_stamp_;
+  RangeScan scan_;  // scratch, used by the scan callback only (the filter delivers one at a time)
+
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> filter_;
+  ros::Publisher map_pub_;
+  ros::Publisher metadata_pub_;
+  ros::ServiceServer save_srv_;
+  ros::Timer timer_;
+};
+
+}  // namespace explorer_mapping
+
+PLUGINLIB_EXPORT_CLASS(explorer_mapping::MappingNodelet, nodelet::Nodelet)

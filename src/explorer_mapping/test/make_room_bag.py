@@ -4,7 +4,8 @@ analytically: /scan (LaserScan, 360 beams, seeded noise, a few NaN and inf beams
 (odom -> base_footprint at 50 Hz) and /tf_static (base_footprint -> laser). Also defines the room,
 so that a test can compare a map with it.
 
-usage: make_room_bag.py OUT.bag [--seed N]
+usage: make_room_bag.py OUT.bag [--seed N] [--truth BASE]
+  --truth BASE also writes the room as a map_server map BASE.pgm + BASE.yaml (unknown outside).
 """
 import argparse
 import math
@@ -83,6 +84,26 @@ def _tf(stamp, parent, child, x, y, yaw, z=0.0):
     return t
 
 
+def write_truth(base, resolution=0.05, margin=0.5):
+    """The room as a trinary map_server map, cells classified at their centres."""
+    ox = ROOM[0] - WALL - margin
+    oy = ROOM[1] - WALL - margin
+    w = int(round((ROOM[2] - ROOM[0] + 2 * (WALL + margin)) / resolution))
+    h = int(round((ROOM[3] - ROOM[1] + 2 * (WALL + margin)) / resolution))
+    pixel = {'free': 254, 'occupied': 0, None: 205}
+    rows = []
+    for r in range(h):  # image row 0 is the top
+        y = oy + (h - 1 - r + 0.5) * resolution
+        rows.append(bytes(pixel[classify(ox + (c + 0.5) * resolution, y)] for c in range(w)))
+    with open(base + '.pgm', 'wb') as f:
+        f.write(b'P5\n%d %d\n255\n' % (w, h))
+        f.write(b''.join(rows))
+    with open(base + '.yaml', 'w') as f:
+        f.write('image: %s.pgm\nresolution: %g\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n'
+                'occupied_thresh: 0.65\nfree_thresh: 0.196\n' % (base.rsplit('/', 1)[-1], resolution, ox, oy))
+    return base + '.yaml'
+
+
 def write_bag(path, seed=1):
     rng = random.Random(seed)
     with rosbag.Bag(path, 'w') as bag:
@@ -141,5 +162,8 @@ if __name__ == '__main__':
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('out')
     parser.add_argument('--seed', type=int, default=1)
+    parser.add_argument('--truth', help='base path of the ground-truth map to write')
     a = parser.parse_args()
     print(write_bag(a.out, a.seed))
+    if a.truth:
+        print(write_truth(a.truth))

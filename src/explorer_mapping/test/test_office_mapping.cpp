@@ -12,6 +12,7 @@
 #include "explorer_core/map_io.h"
 #include "explorer_core/ray_casting.h"
 #include "explorer_mapping/log_odds_mapper.h"
+#include "map_agreement.h"
 
 using explorer_core::OccupancyGrid;
 using explorer_core::Pose2D;
@@ -19,49 +20,7 @@ using explorer_mapping::LogOddsMapper;
 using explorer_mapping::MapperParams;
 using explorer_mapping::RangeScan;
 
-namespace
-{
-struct Agreement
-{
-  long known{0};       // cells known in both
-  long agree{0};       // ... with the same class
-  long free_truth{0};  // free cells of the world
-  long free_seen{0};   // ... known free in the map
-  long occ_known{0};   // occupied cells of the world known in the map
-  long occ_agree{0};   // ... known occupied
-  double ratio() const { return known ? static_cast<double>(agree) / known : 0.0; }
-};
-
-// Compares the known cells of `map` with the world; cells of the map outside the world count as
-// disagreeing when known (the world has nothing there).
-Agreement compare(const OccupancyGrid& map, const OccupancyGrid& world)
-{
-  const explorer_core::OccupancyThresholds th;
-  Agreement a;
-  for (int cy = 0; cy < map.geometry.height; ++cy)
-    for (int cx = 0; cx < map.geometry.width; ++cx)
-    {
-      const auto wc = world.geometry.worldToCell(map.geometry.cellCenterX(cx), map.geometry.cellCenterY(cy));
-      const int8_t t = world.geometry.contains(wc) ? world.at(wc.x, wc.y) : explorer_core::kUnknown;
-      const int8_t v = map.at(cx, cy);
-      if (th.isFree(t))
-      {
-        ++a.free_truth;
-        a.free_seen += th.isFree(v);
-      }
-      if (th.isUnknown(v) || th.isUnknown(t))
-        continue;
-      ++a.known;
-      a.agree += th.isFree(v) == th.isFree(t);
-      if (!th.isFree(t))
-      {
-        ++a.occ_known;
-        a.occ_agree += !th.isFree(v);
-      }
-    }
-  return a;
-}
-}  // namespace
+using explorer_mapping_test::Agreement;
 
 TEST(OfficeMapping, DriveAlongTheRouteAgreesWithTheWorld)
 {
@@ -120,13 +79,12 @@ TEST(OfficeMapping, DriveAlongTheRouteAgreesWithTheWorld)
     }
   }
   const OccupancyGrid map = mapper.exportGrid();
-  const Agreement a = compare(map, world.grid);
+  const Agreement a = explorer_mapping_test::compareWithWorld(map, world.grid);
   std::printf("office: %d scans, %ld of %ld known cells agree (%.4f), %ld of %ld free cells seen (%.3f)\n", scans,
-              a.agree, a.known, a.ratio(), a.free_seen, a.free_truth,
-              static_cast<double>(a.free_seen) / static_cast<double>(a.free_truth));
+              a.agree, a.known, a.ratio(), a.free_seen, a.free_truth, a.freeSeen());
   std::printf("office: %ld of %ld occupied cells known are occupied\n", a.occ_agree, a.occ_known);
   EXPECT_GE(a.ratio(), 0.98) << "seed " << seed;
-  EXPECT_GE(static_cast<double>(a.free_seen) / static_cast<double>(a.free_truth), 0.5) << "seed " << seed;
+  EXPECT_GE(a.freeSeen(), 0.8) << "seed " << seed;
 }
 
 int main(int argc, char** argv)

@@ -1,0 +1,163 @@
+// rostest: a bag generated from a known room (make_room_bag.py) is played with `rosbag play --clock`
+// into the mapping nodelet (use_sim_time). The published /map and the map saved by ~save_map must
+// agree with the room, map -> odom must be published, and the malformed scan in the bag must not
+// stop the mapper.
+#include <explorer_msgs/SaveMap.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/MapMetaData.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+#include <string>
+
+#include "explorer_core/map_io.h"
+#include "explorer_ros/conversions.h"
+#include "map_agreement.h"
+
+namespace
+{
+constexpr double kMinAgreement = 0.98;  // of the cells both the map and the room know
+constexpr double kMinFreeSeen = 0.90;   // of the room's free cells, known free in the map
+constexpr double kBagStart = 1000.0;    // [s], make_room_bag.START
+constexpr double kBagDuration = 30.0;   // [s], make_room_bag.DURATION
+
+std::string shell(const std::string& cmd)
+{
+  const int rc = std::system(cmd.c_str());
+  return rc == 0 ? std::string() : "'" + cmd + "' exited with " + std::to_string(rc);
+}
+
+// Map cells known where the room has nothing (outside its walls): the mapper must not invent them.
+long knownOutside(const explorer_core::OccupancyGrid& map, const explorer_core::OccupancyGrid& truth)
+{
+  long n = 0;
+  for (int cy = 0; cy < map.geometry.height; ++cy)
+    for (int cx = 0; cx < map.geometry.width; ++cx)
+    {
+      const auto c = truth.geometry.worldToCell(map.geometry.cellCenterX(cx), map.geometry.cellCenterY(cy));
+      const bool truth_known = truth.geometry.contains(c) && truth.at(c.x, c.y) != explorer_core::kUnknown;
+      n += !truth_known && map.at(cx, cy) != explorer_core::kUnknown;
+    }
+  return n;
+}
+
+void expectAgrees(const explorer_core::OccupancyGrid& map, const explorer_core::OccupancyGrid& truth,
+                  const char* what)
+{
+  const auto a = explorer_mapping_test::compareWithWorld(map, truth);
+  const long outside = knownOutside(map, truth);
+  ROS_INFO("%s: %ld of %ld known cells agree (%.4f), %ld of %ld free cells seen, %ld known outside the room", what,
+           a.agree, a.known, a.ratio(), a.free_seen, a.free_truth, outside);
+  ASSERT_GT(a.known, 0) << what;
+  EXPECT_GE(a.ratio(), kMinAgreement) << what;
+  EXPECT_GE(a.freeSeen(), kMinFreeSeen) << what;
+  EXPECT_LE(outside, a.known / 200) << what;
+}
+}  // namespace
+
+TEST(BagMapping, RosbagPlayClockMapsTheRoom)
+{
+  ros::NodeHandle nh;
+  char tmpl[] = "/tmp/explorer_mapping_bag_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string dir = tmpl;
+  const std::string bag = dir + "/room.bag";
+  const std::string truth_base = dir + "/room_truth";
+  ASSERT_EQ(shell(std::string("/usr/bin/python3 ") + TEST_DIR + "/make_room_bag.py " + bag + " --seed 7 --truth " +
+                  truth_base + " > /dev/null"),
+            "");
+  explorer_core::LoadedMap truth;
+  std::string error;
+  ASSERT_TRUE(explorer_core::loadMap(truth_base + ".yaml", truth, error)) << error;
+
+  std::mutex mutex;
+  nav_msgs::OccupancyGrid::ConstPtr map;
+  nav_msgs::MapMetaData::ConstPtr metadata;
+  ros::Subscriber map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("/map", 1, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    map = m;
+  });
+  ros::Subscriber meta_sub = nh.subscribe<nav_msgs::MapMetaData>("/map_metadata", 1, [&](const nav_msgs::MapMetaData::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    metadata = m;
+  });
+  tf2_ros::Buffer tf;
+  tf2_ros::TransformListener listener(tf);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ASSERT_TRUE(ros::service::waitForService("/mapping/save_map", ros::Duration(30.0)));
+  ros::WallDuration(1.0).sleep();  // let the nodelet's scan subscription connect
+
+  ASSERT_EQ(shell("rosbag play --clock -q -r 5 " + bag + " > /dev/null"), "");
+
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::WallTime::now() < deadline)
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (map && metadata && map->header.stamp.toSec() > kBagStart + 0.8 * kBagDuration)
+        break;
+    }
+    ros::WallDuration(0.1).sleep();
+  }
+  nav_msgs::OccupancyGrid::ConstPtr last;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    last = map;
+    ASSERT_TRUE(metadata) << "no /map_metadata";
+  }
+  ASSERT_TRUE(last) << "no /map";
+  EXPECT_EQ(last->header.frame_id, "map");
+  // A map from the last part of the bag: the malformed scan at mid-bag did not stop the mapper.
+  EXPECT_GT(last->header.stamp.toSec(), kBagStart + 0.8 * kBagDuration);
+  explorer_core::OccupancyGrid grid;
+  ASSERT_TRUE(explorer_ros::fromRos(*last, grid, error)) << error;
+  for (int8_t v : grid.data)
+    ASSERT_TRUE(v == -1 || v == 0 || v == 100) << static_cast<int>(v);
+  // The lattice of the map is the configured one (origin -10 m, 0.05 m cells), as the room's.
+  const double kx = (grid.geometry.origin_x + 10.0) / 0.05;
+  EXPECT_NEAR(kx, std::round(kx), 1e-6);
+  expectAgrees(grid, truth.grid, "/map");
+
+  // map -> odom identity, as the map source.
+  // (Waits in wall time: the bag's clock has stopped.)
+  const ros::WallTime tf_deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (!tf.canTransform("map", "odom", ros::Time(0)) && ros::WallTime::now() < tf_deadline)
+    ros::WallDuration(0.05).sleep();
+  geometry_msgs::TransformStamped t;
+  ASSERT_NO_THROW(t = tf.lookupTransform("map", "odom", ros::Time(0)));
+  EXPECT_NEAR(t.transform.translation.x, 0.0, 1e-9);
+  EXPECT_NEAR(t.transform.rotation.w, 1.0, 1e-9);
+
+  // ~save_map: map_server files holding everything integrated, up to the last scan.
+  explorer_msgs::SaveMap srv;
+  srv.request.path = dir + "/saved";
+  ASSERT_TRUE(ros::service::call("/mapping/save_map", srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  explorer_core::LoadedMap saved;
+  ASSERT_TRUE(explorer_core::loadMap(dir + "/saved.yaml", saved, error)) << error;
+  EXPECT_EQ(saved.grid.geometry.width, grid.geometry.width);
+  EXPECT_NEAR(saved.grid.geometry.origin_x, grid.geometry.origin_x, 1e-6);
+  expectAgrees(saved.grid, truth.grid, "saved map");
+
+  // A path that cannot be written is reported, not fatal.
+  srv.request.path = "/nonexistent/dir/map";
+  ASSERT_TRUE(ros::service::call("/mapping/save_map", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("/nonexistent/dir/map"), std::string::npos) << srv.response.message;
+
+  spinner.stop();
+  shell("rm -rf " + dir);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_bag_mapping");
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,86 @@
+// Swept-disc collision check of a circular robot along a constant-curvature arc. No ROS here.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "explorer_controller/path_tracker.h"
+#include "explorer_core/grid.h"
+#include "explorer_core/types.h"
+
+namespace explorer_controller
+{
+/// Outcome of one arc check.
+struct ArcCheck
+{
+  bool collision{false};
+  /// Arc length [m] to the first pose at which the disc touches an obstacle (infinity when none).
+  double contact_distance{std::numeric_limits<double>::infinity()};
+  /// Distance [m] from the robot's edge to the nearest obstacle at the current pose (infinity when none).
+  double clearance{std::numeric_limits<double>::infinity()};
+  /// The sampled arc in the map frame (the poses checked), for display.
+  std::vector<explorer_core::Pose2D> arc;
+};
+
+/**
+ * Checks the disc of radius robot_radius + margin swept along the arc of curvature kappa that
+ * leaves the robot's pose along its heading, against lidar points (robot frame) and, if given, the
+ * occupied cells of a map (map frame, via explorer_core's distance field).
+ *
+ * What counts as a collision: a sampled pose where the disc overlaps an obstacle *and* is closer to
+ * it than the robot is now. Clearance alone never stops the robot (it only slows it down, see
+ * proximitySpeedScale), so a doorway that the robot disc fits through with any margin is passed;
+ * and a robot that already overlaps an obstacle (noise, a pushed robot) may still move away from it.
+ * A disc turning in place sweeps nothing new, so rotation is always allowed.
+ */
+class CollisionChecker
+{
+public:
+  /// Keeps the distance field [m] of the map's cells with value >= occupied_threshold.
+  void setMap(const explorer_core::OccupancyGrid& map, int occupied_threshold);
+  void clearMap();
+  bool hasMap() const { return !distance_.empty(); }
+
+  /// Distance [m] from the world point to the nearest occupied cell's border; infinity off the map or without one.
+  double mapDistance(double x, double y) const;
+
+  /**
+   * @param pose     robot pose in the map frame
+   * @param kappa    arc curvature [1/m], positive to the left
+   * @param length   arc length to check [m]
+   * @param step     sampling step along the arc [m]
+   * @param radius   swept disc radius [m] (robot radius + margin)
+   * @param robot_radius radius [m] for the clearance
+   * @param points   lidar points in the robot frame [m]
+   * @param use_map  also check the map, if one was set
+   */
+  ArcCheck check(const explorer_core::Pose2D& pose, double kappa, double length, double step, double radius,
+                 double robot_radius, const std::vector<Point2>& points, bool use_map) const;
+
+private:
+  explorer_core::GridGeometry geometry_;
+  cv::Mat distance_;  // CV_32F [m], row r = grid row r
+};
+
+/// Pose [robot frame] after driving arc length s along curvature kappa from the origin heading +x.
+inline explorer_core::Pose2D arcPose(double kappa, double s)
+{
+  explorer_core::Pose2D p;
+  const double th = kappa * s;
+  if (std::fabs(th) < 1e-6)
+  {
+    p.x = s;
+    p.y = 0.5 * kappa * s * s;
+  }
+  else
+  {
+    p.x = std::sin(th) / kappa;
+    p.y = (1.0 - std::cos(th)) / kappa;
+  }
+  p.yaw = th;
+  return p;
+}
+
+}  // namespace explorer_controller

@@ -1,0 +1,175 @@
+// Parameters of the adaptive pure pursuit controller, with validation. No ROS here.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace explorer_controller
+{
+/**
+ * Every tunable of AdaptivePurePursuit. Lengths [m], times [s], speeds [m/s], [rad/s], angles [rad].
+ * The robot keys (robot_radius, max_*) come from the robot profile (config/turtlebot2_kobuki.yaml),
+ * the rest from config/controller.yaml; the defaults are Kobuki values.
+ */
+struct ControllerParams
+{
+  // Robot profile.
+  double robot_radius{0.177};
+  double max_linear_velocity{0.5};
+  double max_angular_velocity{2.0};
+  double max_linear_acceleration{1.0};
+  double max_angular_acceleration{3.0};
+
+  // Pure pursuit (Coulter 1992) with a speed-scaled lookahead (Nav2 Regulated Pure Pursuit).
+  double desired_linear_velocity{0.3};  ///< cruise speed, <= max_linear_velocity
+  double lookahead_time{1.2};           ///< lookahead = lookahead_time * |v|, clamped to [min, max]
+  double min_lookahead{0.25};
+  double max_lookahead{0.9};
+  double progress_search_distance{1.0};  ///< how far ahead of the last progress the projection looks
+
+  // Speed regulation.
+  double regulated_min_radius{0.9};    ///< below this arc radius speed scales with radius / this
+  double heading_slowdown_angle{1.2};  ///< speed scale 1 - |heading error| / this (the paper's adaptive PP)
+  double obstacle_slowdown_clearance{0.25};  ///< below this clearance speed scales with clearance / this
+  double min_regulated_velocity{0.05};       ///< floor of the regulated cruise speed
+  double approach_distance{0.4};             ///< slow down over this last stretch of the path
+  double min_approach_velocity{0.05};
+
+  // Rotation in place.
+  double rotate_to_heading_threshold{0.785};  ///< |angle to the lookahead point| above: rotate in place
+  double rotate_exit_threshold{0.3};          ///< ... and back to driving below this (hysteresis)
+  double rotate_gain{2.0};                    ///< turn rate = gain * angle error, clamped
+  double min_rotate_velocity{0.25};
+  double max_rotate_velocity{1.5};
+
+  // Goal.
+  double xy_goal_tolerance{0.05};
+  bool use_goal_yaw{true};  ///< turn to the last pose's heading at the goal
+  double yaw_goal_tolerance{0.1};
+
+  // Safety: the robot disc swept along the commanded arc (scan points and, optionally, the map).
+  double collision_horizon{1.5};        ///< [s] arc length checked = horizon * desired speed ...
+  double min_collision_distance{0.35};  ///< ... but at least this [m]
+  double collision_margin{0.03};        ///< added to robot_radius for the swept disc
+  double collision_step{0.025};         ///< arc sampling step [m]
+  double stop_distance{0.05};           ///< blocked when the first contact on the arc is this close [m]
+  double resume_distance{0.05};         ///< blocked until the contact is stop + this away (hysteresis)
+  bool use_map_collision{true};         ///< also check the occupied cells of the map, when one is given
+  int map_occupied_threshold{65};       ///< map values >= this are obstacles
+
+  /// Empty when valid, otherwise the first offending parameter with its value.
+  std::string validate() const
+  {
+    std::ostringstream why;
+    auto positive = [&](const char* name, double v) {
+      if (why.tellp() == 0 && !(std::isfinite(v) && v > 0.0))
+        why << name << " must be a positive number, got " << v;
+    };
+    auto non_negative = [&](const char* name, double v) {
+      if (why.tellp() == 0 && !(std::isfinite(v) && v >= 0.0))
+        why << name << " must be >= 0, got " << v;
+    };
+    auto check = [&](bool ok, const std::string& text) {
+      if (why.tellp() == 0 && !ok)
+        why << text;
+    };
+    positive("robot_radius", robot_radius);
+    positive("max_linear_velocity", max_linear_velocity);
+    positive("max_angular_velocity", max_angular_velocity);
+    positive("max_linear_acceleration", max_linear_acceleration);
+    positive("max_angular_acceleration", max_angular_acceleration);
+    positive("desired_linear_velocity", desired_linear_velocity);
+    check(desired_linear_velocity <= max_linear_velocity,
+          "desired_linear_velocity " + std::to_string(desired_linear_velocity) + " exceeds max_linear_velocity " +
+              std::to_string(max_linear_velocity));
+    non_negative("lookahead_time", lookahead_time);
+    positive("min_lookahead", min_lookahead);
+    positive("max_lookahead", max_lookahead);
+    check(min_lookahead <= max_lookahead, "min_lookahead " + std::to_string(min_lookahead) +
+                                              " exceeds max_lookahead " + std::to_string(max_lookahead));
+    positive("progress_search_distance", progress_search_distance);
+    non_negative("regulated_min_radius", regulated_min_radius);
+    positive("heading_slowdown_angle", heading_slowdown_angle);
+    non_negative("obstacle_slowdown_clearance", obstacle_slowdown_clearance);
+    positive("min_regulated_velocity", min_regulated_velocity);
+    check(min_regulated_velocity <= desired_linear_velocity,
+          "min_regulated_velocity " + std::to_string(min_regulated_velocity) + " exceeds desired_linear_velocity " +
+              std::to_string(desired_linear_velocity));
+    non_negative("approach_distance", approach_distance);
+    positive("min_approach_velocity", min_approach_velocity);
+    check(min_approach_velocity <= desired_linear_velocity,
+          "min_approach_velocity " + std::to_string(min_approach_velocity) + " exceeds desired_linear_velocity " +
+              std::to_string(desired_linear_velocity));
+    positive("rotate_to_heading_threshold", rotate_to_heading_threshold);
+    check(rotate_to_heading_threshold <= M_PI,
+          "rotate_to_heading_threshold must be <= pi, got " + std::to_string(rotate_to_heading_threshold));
+    positive("rotate_exit_threshold", rotate_exit_threshold);
+    check(rotate_exit_threshold < rotate_to_heading_threshold,
+          "rotate_exit_threshold " + std::to_string(rotate_exit_threshold) +
+              " must be below rotate_to_heading_threshold " + std::to_string(rotate_to_heading_threshold));
+    positive("rotate_gain", rotate_gain);
+    positive("min_rotate_velocity", min_rotate_velocity);
+    positive("max_rotate_velocity", max_rotate_velocity);
+    check(min_rotate_velocity <= max_rotate_velocity, "min_rotate_velocity " + std::to_string(min_rotate_velocity) +
+                                                          " exceeds max_rotate_velocity " +
+                                                          std::to_string(max_rotate_velocity));
+    check(max_rotate_velocity <= max_angular_velocity, "max_rotate_velocity " + std::to_string(max_rotate_velocity) +
+                                                           " exceeds max_angular_velocity " +
+                                                           std::to_string(max_angular_velocity));
+    positive("xy_goal_tolerance", xy_goal_tolerance);
+    positive("yaw_goal_tolerance", yaw_goal_tolerance);
+    non_negative("collision_horizon", collision_horizon);
+    non_negative("min_collision_distance", min_collision_distance);
+    non_negative("collision_margin", collision_margin);
+    positive("collision_step", collision_step);
+    non_negative("stop_distance", stop_distance);
+    non_negative("resume_distance", resume_distance);
+    check(map_occupied_threshold >= 1 && map_occupied_threshold <= 100,
+          "map_occupied_threshold must be in 1..100, got " + std::to_string(map_occupied_threshold));
+    return why.str();
+  }
+};
+
+/**
+ * Calls `f(name, field)` for every parameter, so that one key list serves every loader (the
+ * nodelet's rosparam reader, the yaml-cpp reader of the config test). Key = field name.
+ */
+template <class F>
+void forEachParam(ControllerParams& p, F&& f)
+{
+  f("robot_radius", p.robot_radius);
+  f("max_linear_velocity", p.max_linear_velocity);
+  f("max_angular_velocity", p.max_angular_velocity);
+  f("max_linear_acceleration", p.max_linear_acceleration);
+  f("max_angular_acceleration", p.max_angular_acceleration);
+  f("desired_linear_velocity", p.desired_linear_velocity);
+  f("lookahead_time", p.lookahead_time);
+  f("min_lookahead", p.min_lookahead);
+  f("max_lookahead", p.max_lookahead);
+  f("progress_search_distance", p.progress_search_distance);
+  f("regulated_min_radius", p.regulated_min_radius);
+  f("heading_slowdown_angle", p.heading_slowdown_angle);
+  f("obstacle_slowdown_clearance", p.obstacle_slowdown_clearance);
+  f("min_regulated_velocity", p.min_regulated_velocity);
+  f("approach_distance", p.approach_distance);
+  f("min_approach_velocity", p.min_approach_velocity);
+  f("rotate_to_heading_threshold", p.rotate_to_heading_threshold);
+  f("rotate_exit_threshold", p.rotate_exit_threshold);
+  f("rotate_gain", p.rotate_gain);
+  f("min_rotate_velocity", p.min_rotate_velocity);
+  f("max_rotate_velocity", p.max_rotate_velocity);
+  f("xy_goal_tolerance", p.xy_goal_tolerance);
+  f("use_goal_yaw", p.use_goal_yaw);
+  f("yaw_goal_tolerance", p.yaw_goal_tolerance);
+  f("collision_horizon", p.collision_horizon);
+  f("min_collision_distance", p.min_collision_distance);
+  f("collision_margin", p.collision_margin);
+  f("collision_step", p.collision_step);
+  f("stop_distance", p.stop_distance);
+  f("resume_distance", p.resume_distance);
+  f("use_map_collision", p.use_map_collision);
+  f("map_occupied_threshold", p.map_occupied_threshold);
+}
+
+}  // namespace explorer_controller

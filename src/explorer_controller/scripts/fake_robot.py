@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Tiny fake robot for the controller's rostest: integrates cmd_vel as an exact unicycle and
+publishes odom, tf odom->base_footprint and a 360-beam scan of one virtual wall (x = ~wall_x in
+the odom frame; none when ~wall_x is not set). Not a simulator: explorer_sim is that."""
+import math
+
+import rospy
+import tf2_ros
+from geometry_msgs.msg import TransformStamped, Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+
+
+class FakeRobot:
+    def __init__(self):
+        self.rate = rospy.get_param("~rate", 50.0)
+        self.x = rospy.get_param("~start_x", 0.0)
+        self.y = rospy.get_param("~start_y", 0.0)
+        self.yaw = rospy.get_param("~start_yaw", 0.0)
+        self.wall_x = rospy.get_param("~wall_x", None)
+        self.odom_frame = rospy.get_param("~odom_frame", "odom")
+        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
+        self.cmd_timeout = rospy.get_param("~cmd_timeout", 0.5)
+        self.v = 0.0
+        self.w = 0.0
+        self.last_cmd = rospy.Time(0)
+        self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=1)
+        self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=1)
+        self.tf = tf2_ros.TransformBroadcaster()
+        rospy.Subscriber("cmd_vel", Twist, self.on_cmd, queue_size=1)
+
+    def on_cmd(self, msg):
+        if math.isfinite(msg.linear.x) and math.isfinite(msg.angular.z):
+            self.v, self.w = msg.linear.x, msg.angular.z
+            self.last_cmd = rospy.Time.now()
+
+    def step(self, dt):
+        if (rospy.Time.now() - self.last_cmd).to_sec() > self.cmd_timeout:
+            self.v = self.w = 0.0
+        mid = self.yaw + 0.5 * self.w * dt
+        self.x += self.v * dt * math.cos(mid)
+        self.y += self.v * dt * math.sin(mid)
+        self.yaw = math.atan2(math.sin(self.yaw + self.w * dt), math.cos(self.yaw + self.w * dt))
+
+    def publish(self):
+        now = rospy.Time.now()
+        qz, qw = math.sin(0.5 * self.yaw), math.cos(0.5 * self.yaw)
+        odom = Odometry()
+        odom.header.stamp = now
+        odom.header.frame_id = self.odom_frame
+        odom.child_frame_id = self.base_frame
+        odom.pose.pose.position.x = self.x
+        odom.pose.pose.position.y = self.y
+        odom.pose.pose.orientation.z = qz
+        odom.pose.pose.orientation.w = qw
+        odom.twist.twist.linear.x = self.v
+        odom.twist.twist.angular.z = self.w
+        self.odom_pub.publish(odom)
+        t = TransformStamped()
+        t.header = odom.header
+        t.child_frame_id = self.base_frame
+        t.transform.translation.x = self.x
+        t.transform.translation.y = self.y
+        t.transform.rotation.z = qz
+        t.transform.rotation.w = qw
+        self.tf.sendTransform(t)
+        scan = LaserScan()
+        scan.header.stamp = now
+        scan.header.frame_id = self.base_frame
+        n = 360
+        scan.angle_min = -math.pi
+        scan.angle_increment = 2.0 * math.pi / n
+        scan.angle_max = scan.angle_min + (n - 1) * scan.angle_increment
+        scan.range_min = 0.05
+        scan.range_max = 8.0
+        ranges = []
+        for i in range(n):
+            a = self.yaw + scan.angle_min + i * scan.angle_increment
+            r = float("inf")
+            if self.wall_x is not None and math.cos(a) > 1e-6 and self.wall_x > self.x:
+                d = (self.wall_x - self.x) / math.cos(a)
+                if d <= scan.range_max:
+                    r = d
+            ranges.append(r)
+        scan.ranges = ranges
+        self.scan_pub.publish(scan)
+
+    def run(self):
+        period = 1.0 / self.rate
+        r = rospy.Rate(self.rate)
+        while not rospy.is_shutdown():
+            self.step(period)
+            self.publish()
+            try:
+                r.sleep()
+            except rospy.ROSInterruptException:
+                break
+
+
+if __name__ == "__main__":
+    rospy.init_node("fake_robot")
+    FakeRobot().run()

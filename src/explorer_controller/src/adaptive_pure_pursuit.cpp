@@ -1,0 +1,230 @@
+#include "explorer_controller/adaptive_pure_pursuit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "explorer_controller/regulation.h"
+
+namespace explorer_controller
+{
+const char* toString(ControllerState s)
+{
+  switch (s)
+  {
+    case ControllerState::IDLE:
+      return "IDLE";
+    case ControllerState::TRACKING:
+      return "TRACKING";
+    case ControllerState::ROTATING:
+      return "ROTATING";
+    case ControllerState::FINAL_TURN:
+      return "FINAL_TURN";
+    case ControllerState::REACHED:
+      return "REACHED";
+    case ControllerState::BLOCKED:
+      return "BLOCKED";
+    case ControllerState::FAILED:
+      return "FAILED";
+  }
+  return "?";
+}
+
+AdaptivePurePursuit::AdaptivePurePursuit(const ControllerParams& params) : params_(params)
+{
+  const std::string why = params_.validate();
+  if (!why.empty())
+    throw std::invalid_argument("controller: " + why);
+}
+
+bool AdaptivePurePursuit::setPath(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot,
+                                  std::string* why)
+{
+  if (!tracker_.setPath(path, robot, why))
+  {
+    clearPath();
+    return false;
+  }
+  state_ = ControllerState::TRACKING;
+  return true;
+}
+
+void AdaptivePurePursuit::clearPath()
+{
+  tracker_.clear();
+  state_ = ControllerState::IDLE;
+  last_v_ = last_w_ = 0.0;
+}
+
+void AdaptivePurePursuit::setMap(const explorer_core::OccupancyGrid& map)
+{
+  checker_.setMap(map, params_.map_occupied_threshold);
+}
+
+ControlOutput AdaptivePurePursuit::stopWith(ControlOutput out, ControllerState state, const std::string& message)
+{
+  state_ = state;
+  last_v_ = last_w_ = 0.0;
+  out.linear = out.angular = 0.0;
+  out.state = state;
+  out.message = message;
+  return out;
+}
+
+void AdaptivePurePursuit::turnInPlace(ControlOutput& out, double angle_error, double dt)
+{
+  const ControllerParams& p = params_;
+  const double target = rotateCommand(angle_error, p.rotate_gain, p.min_rotate_velocity, p.max_rotate_velocity,
+                                      p.max_angular_acceleration);
+  // Linear speed goes to zero at once: a disc turning in place sweeps nothing new, whereas a
+  // decelerating arc of arbitrary curvature would not have been checked.
+  out.linear = 0.0;
+  out.angular = rateLimit(target, last_w_, p.max_angular_acceleration, dt);
+  out.curvature = 0.0;
+  last_v_ = 0.0;
+  last_w_ = out.angular;
+}
+
+ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, const std::vector<Point2>& scan_points,
+                                           double dt)
+{
+  const ControllerParams& p = params_;
+  ControlOutput out;
+  out.state = state_;
+  if (!std::isfinite(dt))
+    dt = 0.05;
+  dt = clampTo(dt, 1e-3, 0.2);
+
+  if (state_ == ControllerState::IDLE || tracker_.empty())
+    return stopWith(out, ControllerState::IDLE, "no path");
+  if (!explorer_core::isFinite(robot))
+  {
+    // Transient: the state is kept, so tracking resumes with the next finite pose.
+    last_v_ = last_w_ = 0.0;
+    out.state = ControllerState::FAILED;
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "robot pose is not finite (%g, %g, %g)", robot.x, robot.y, robot.yaw);
+    out.message = buf;
+    return out;
+  }
+
+  const PathProjection proj = tracker_.update(robot.x, robot.y, p.progress_search_distance);
+  const double length = tracker_.length();
+  const explorer_core::Pose2D& goal = tracker_.goal();
+  const double gx = goal.x - robot.x, gy = goal.y - robot.y;
+  const double goal_dist = std::hypot(gx, gy);
+  const double along_left = length - proj.s;
+  // Distance still to go: along the path, or once the projection is at the end, along the final
+  // direction (negative when past the goal).
+  double remaining = along_left;
+  if (along_left < 1e-6)
+    remaining = gx * tracker_.finalDirection().x + gy * tracker_.finalDirection().y;
+  out.progress = length > 0.0 ? clampTo(proj.s / length, 0.0, 1.0) : 1.0;
+  out.cross_track_error = proj.cross_track;
+  out.distance_to_goal = std::max(0.0, remaining);
+
+  if (state_ == ControllerState::REACHED)
+    return stopWith(out, ControllerState::REACHED, "goal reached");
+  if (state_ != ControllerState::FINAL_TURN && goal_dist <= p.xy_goal_tolerance &&
+      along_left <= p.xy_goal_tolerance + 1e-3)
+  {
+    if (!p.use_goal_yaw)
+      return stopWith(out, ControllerState::REACHED, "goal reached");
+    state_ = ControllerState::FINAL_TURN;
+  }
+  if (state_ == ControllerState::FINAL_TURN)
+  {
+    // Once begun, the final turn holds until the heading is within tolerance, whatever the position
+    // does (it cannot drift much while turning in place): no flipping between turning and driving.
+    const double err = explorer_core::normalizeAngle(goal.yaw - robot.yaw);
+    if (std::fabs(err) <= p.yaw_goal_tolerance)
+      return stopWith(out, ControllerState::REACHED, "goal reached");
+    turnInPlace(out, err, dt);
+    out.state = state_;
+    return out;
+  }
+
+  // Lookahead point, in the path frame and in the robot frame.
+  out.lookahead = adaptiveLookahead(last_v_, p.lookahead_time, p.min_lookahead, p.max_lookahead);
+  Point2 carrot = tracker_.carrot(robot.x, robot.y, out.lookahead);
+  if (remaining <= 0.0)
+    carrot = Point2{goal.x, goal.y};  // past the goal (outside tolerance): head back to it
+  out.carrot = carrot;
+  const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
+  const double dx = carrot.x - robot.x, dy = carrot.y - robot.y;
+  const double cx = c * dx + s * dy;
+  const double cy = -s * dx + c * dy;
+  const double alpha = std::atan2(cy, cx);
+
+  if (state_ == ControllerState::ROTATING && std::fabs(alpha) < p.rotate_exit_threshold)
+    state_ = ControllerState::TRACKING;
+  else if (state_ != ControllerState::ROTATING && std::fabs(alpha) > p.rotate_to_heading_threshold)
+    state_ = ControllerState::ROTATING;
+  if (state_ == ControllerState::ROTATING)
+  {
+    turnInPlace(out, alpha, dt);
+    out.state = state_;
+    return out;
+  }
+
+  // The commanded arc and its swept disc.
+  const double kappa = curvatureToPoint(cx, cy);
+  out.curvature = kappa;
+  double check_length = std::max(p.min_collision_distance, p.desired_linear_velocity * p.collision_horizon);
+  // Beyond the goal the robot will not drive: a wall just behind the goal must not stop it.
+  check_length = std::min(check_length, std::max(remaining, 0.0) + p.stop_distance + p.collision_step);
+  ArcCheck arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + p.collision_margin,
+                                p.robot_radius, scan_points, p.use_map_collision);
+  out.clearance = arc.clearance;
+  out.predicted_arc = std::move(arc.arc);
+  const double free_distance =
+      arc.collision ? arc.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
+  const double needed = state_ == ControllerState::BLOCKED ? p.resume_distance : 0.0;
+  if (arc.collision &&
+      (free_distance <= needed || brakingSpeed(free_distance, p.max_linear_acceleration) < p.min_regulated_velocity))
+  {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "obstacle %.2f m ahead on the commanded arc (curvature %.2f 1/m)",
+                  arc.contact_distance, kappa);
+    return stopWith(out, ControllerState::BLOCKED, buf);
+  }
+  state_ = ControllerState::TRACKING;
+
+  // Regulated linear speed.
+  const double heading_error = explorer_core::normalizeAngle(proj.tangent_yaw - robot.yaw);
+  const double scale = std::min({curvatureSpeedScale(kappa, p.regulated_min_radius),
+                                 proximitySpeedScale(arc.clearance, p.obstacle_slowdown_clearance),
+                                 headingSpeedScale(heading_error, p.heading_slowdown_angle)});
+  double v = std::max(p.desired_linear_velocity * scale, p.min_regulated_velocity);
+  v = std::min(v, approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, p.desired_linear_velocity,
+                                     p.min_approach_velocity, p.max_linear_acceleration));
+  if (arc.collision)
+    v = std::min(v, brakingSpeed(free_distance, p.max_linear_acceleration));
+  v = std::min(v, p.max_linear_velocity);
+  v = std::max(0.0, rateLimit(v, last_v_, p.max_linear_acceleration, dt));
+
+  // Angular velocity on the arc; the turn-rate limits lower the speed rather than leave the arc.
+  double w = v * kappa;
+  if (std::fabs(w) > p.max_angular_velocity)
+  {
+    w = std::copysign(p.max_angular_velocity, w);
+    v = p.max_angular_velocity / std::fabs(kappa);
+  }
+  const double w_limited = rateLimit(w, last_w_, p.max_angular_acceleration, dt);
+  if (w_limited != w)
+  {
+    if (w_limited * kappa > 0.0)
+      v = std::min(v, w_limited / kappa);
+    w = w_limited;
+  }
+  last_v_ = v;
+  last_w_ = w;
+  out.linear = v;
+  out.angular = w;
+  out.state = state_;
+  return out;
+}
+
+}  // namespace explorer_controller

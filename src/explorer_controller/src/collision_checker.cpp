@@ -1,0 +1,103 @@
+#include "explorer_controller/collision_checker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "explorer_core/inflation.h"
+
+namespace explorer_controller
+{
+namespace
+{
+// A pose must be this much closer to an obstacle than the start to count as approaching it.
+constexpr double kApproachEpsilon = 1e-3;
+}  // namespace
+
+void CollisionChecker::setMap(const explorer_core::OccupancyGrid& map, int occupied_threshold)
+{
+  explorer_core::OccupancyThresholds th;
+  th.occupied_min = occupied_threshold;
+  th.free_max = std::min(th.free_max, occupied_threshold - 1);
+  geometry_ = map.geometry;
+  distance_ = explorer_core::distanceField(explorer_core::obstacleMask(map, th), map.geometry.resolution);
+}
+
+void CollisionChecker::clearMap()
+{
+  distance_.release();
+  geometry_ = explorer_core::GridGeometry{};
+}
+
+double CollisionChecker::mapDistance(double x, double y) const
+{
+  if (distance_.empty() || !geometry_.containsWorld(x, y))
+    return std::numeric_limits<double>::infinity();
+  const explorer_core::Cell c = geometry_.worldToCell(x, y);
+  // The field holds centre-to-centre distances; an occupied cell reaches half a cell closer.
+  return std::max(0.0, distance_.at<float>(c.y, c.x) - 0.5 * geometry_.resolution);
+}
+
+ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa, double length, double step,
+                                 double radius, double robot_radius, const std::vector<Point2>& points,
+                                 bool use_map) const
+{
+  ArcCheck out;
+  use_map = use_map && hasMap();
+  // Only points the swept disc can reach matter: within length + radius of the robot.
+  const double reach2 = (length + radius) * (length + radius);
+  std::vector<Point2> near;
+  std::vector<double> d0;  // distance at the start pose
+  near.reserve(64);
+  double min_d = std::numeric_limits<double>::infinity();
+  for (const Point2& p : points)
+  {
+    const double d2 = p.x * p.x + p.y * p.y;
+    if (!std::isfinite(d2))
+      continue;
+    min_d = std::min(min_d, d2);
+    if (d2 <= reach2)
+    {
+      near.push_back(p);
+      d0.push_back(std::sqrt(d2));
+    }
+  }
+  out.clearance = std::sqrt(min_d) - robot_radius;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const double map_d0 = use_map ? mapDistance(pose.x, pose.y) : std::numeric_limits<double>::infinity();
+  if (use_map)
+    out.clearance = std::min(out.clearance, map_d0 - robot_radius);
+
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  out.arc.reserve(n + 1);
+  out.arc.push_back(pose);
+  for (int k = 1; k <= n; ++k)
+  {
+    const double sk = std::min(length, k * step);
+    const explorer_core::Pose2D r = arcPose(kappa, sk);
+    explorer_core::Pose2D w;
+    w.x = pose.x + c * r.x - s * r.y;
+    w.y = pose.y + s * r.x + c * r.y;
+    w.yaw = explorer_core::normalizeAngle(pose.yaw + r.yaw);
+    out.arc.push_back(w);
+    bool hit = false;
+    for (std::size_t i = 0; i < near.size() && !hit; ++i)
+    {
+      const double d = std::hypot(near[i].x - r.x, near[i].y - r.y);
+      hit = d < radius && d < d0[i] - kApproachEpsilon;
+    }
+    if (!hit && use_map)
+    {
+      const double d = mapDistance(w.x, w.y);
+      hit = d < radius && d < map_d0 - kApproachEpsilon;
+    }
+    if (hit)
+    {
+      out.collision = true;
+      out.contact_distance = sk;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace explorer_controller

@@ -1,0 +1,376 @@
+// ROS wrapper of AdaptivePurePursuit: the whole ROS interface of explorer_controller.
+//
+// Subscribes  path (nav_msgs/Path), odom (nav_msgs/Odometry), scan (sensor_msgs/LaserScan),
+//             map (nav_msgs/OccupancyGrid, only with ~use_map), tf global_frame -> base_frame.
+// Publishes   cmd_vel (geometry_msgs/Twist) at ~control_rate, ~status (explorer_msgs/ControllerStatus),
+//             ~markers (visualization_msgs/MarkerArray: lookahead point, checked arc).
+// A new path replaces the old one; an empty path stops.
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/exceptions.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <explorer_msgs/ControllerStatus.h>
+
+#include "explorer_controller/adaptive_pure_pursuit.h"
+#include "explorer_ros/conversions.h"
+#include "explorer_ros/tf_pose.h"
+
+namespace explorer_controller
+{
+namespace
+{
+constexpr char kPathTopic[] = "path";
+constexpr char kOdomTopic[] = "odom";
+constexpr char kScanTopic[] = "scan";
+constexpr char kMapTopic[] = "map";
+constexpr char kCmdTopic[] = "cmd_vel";
+constexpr char kStatusTopic[] = "status";
+constexpr char kMarkerTopic[] = "markers";
+constexpr int kQueue = 1;
+constexpr double kLogPeriod = 2.0;  // [s] throttle of repeated warnings
+
+static_assert(static_cast<int>(ControllerState::IDLE) == explorer_msgs::ControllerStatus::IDLE, "state map");
+static_assert(static_cast<int>(ControllerState::TRACKING) == explorer_msgs::ControllerStatus::TRACKING, "state map");
+static_assert(static_cast<int>(ControllerState::ROTATING) == explorer_msgs::ControllerStatus::ROTATING, "state map");
+static_assert(static_cast<int>(ControllerState::FINAL_TURN) == explorer_msgs::ControllerStatus::FINAL_TURN,
+              "state map");
+static_assert(static_cast<int>(ControllerState::REACHED) == explorer_msgs::ControllerStatus::REACHED, "state map");
+static_assert(static_cast<int>(ControllerState::BLOCKED) == explorer_msgs::ControllerStatus::BLOCKED, "state map");
+static_assert(static_cast<int>(ControllerState::FAILED) == explorer_msgs::ControllerStatus::FAILED, "state map");
+}  // namespace
+
+class ControllerNodelet : public nodelet::Nodelet
+{
+public:
+  ~ControllerNodelet() override
+  {
+    timer_.stop();
+    path_sub_.shutdown();
+    odom_sub_.shutdown();
+    scan_sub_.shutdown();
+    map_sub_.shutdown();
+  }
+
+private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    ControllerParams params;
+    forEachParam(params, [&](const char* name, auto& field) { pnh.param(name, field, field); });
+    const std::string why = params.validate();
+    if (!why.empty())
+    {
+      NODELET_FATAL("controller: refusing parameters: %s", why.c_str());
+      throw std::invalid_argument("controller: " + why);
+    }
+    controller_ = std::make_unique<AdaptivePurePursuit>(params);
+
+    pnh.param("map_frame", global_frame_, std::string("map"));
+    pnh.param("global_frame", global_frame_, global_frame_);
+    pnh.param("base_frame", base_frame_, std::string("base_footprint"));
+    pnh.param("control_rate", control_rate_, 20.0);
+    pnh.param("odom_timeout", odom_timeout_, 0.5);
+    pnh.param("scan_timeout", scan_timeout_, 0.5);
+    pnh.param("require_scan", require_scan_, true);
+    pnh.param("use_map", use_map_, false);
+    if (!(control_rate_ > 0.0 && std::isfinite(control_rate_)) || !(odom_timeout_ > 0.0) || !(scan_timeout_ > 0.0))
+    {
+      NODELET_FATAL("controller: control_rate %g, odom_timeout %g and scan_timeout %g must be positive", control_rate_,
+                    odom_timeout_, scan_timeout_);
+      throw std::invalid_argument("controller: bad control_rate / odom_timeout / scan_timeout");
+    }
+
+    tf_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
+
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>(kCmdTopic, kQueue);
+    status_pub_ = pnh.advertise<explorer_msgs::ControllerStatus>(kStatusTopic, kQueue);
+    marker_pub_ = pnh.advertise<visualization_msgs::MarkerArray>(kMarkerTopic, kQueue);
+    path_sub_ = nh.subscribe(kPathTopic, kQueue, &ControllerNodelet::pathCallback, this);
+    odom_sub_ = nh.subscribe(kOdomTopic, kQueue, &ControllerNodelet::odomCallback, this);
+    scan_sub_ = nh.subscribe(kScanTopic, kQueue, &ControllerNodelet::scanCallback, this);
+    if (use_map_)
+      map_sub_ = nh.subscribe(kMapTopic, kQueue, &ControllerNodelet::mapCallback, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / control_rate_), &ControllerNodelet::controlCycle, this);
+    NODELET_INFO("controller: pure pursuit in frame '%s' for '%s' at %.1f Hz, cruise %.2f m/s, lookahead %.2f..%.2f m",
+                 global_frame_.c_str(), base_frame_.c_str(), control_rate_, params.desired_linear_velocity,
+                 params.min_lookahead, params.max_lookahead);
+  }
+
+  void pathCallback(const nav_msgs::Path::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_path_.reset();
+    refused_.clear();
+    if (msg->poses.empty())
+    {
+      NODELET_INFO("controller: empty path: stopping");
+      controller_->clearPath();
+      stop_sent_ = false;
+      return;
+    }
+    std::vector<explorer_core::Pose2D> poses = explorer_ros::fromRos(*msg);
+    const std::string& frame = msg->header.frame_id;
+    if (frame.empty())
+      return refusePath("path has no frame_id");
+    if (frame != global_frame_)
+    {
+      // Transformed once, at arrival, with the latest transform.
+      explorer_core::Pose2D t;
+      std::string error;
+      if (!explorer_ros::lookupPose2D(*tf_, global_frame_, frame, ros::Time(0), t, error))
+        return refusePath("path in frame '" + frame + "' refused: " + error);
+      const double c = std::cos(t.yaw), s = std::sin(t.yaw);
+      for (auto& p : poses)
+        p = explorer_core::Pose2D{t.x + c * p.x - s * p.y, t.y + s * p.x + c * p.y,
+                                  explorer_core::normalizeAngle(p.yaw + t.yaw)};
+    }
+    pending_path_ = std::make_unique<std::vector<explorer_core::Pose2D>>(std::move(poses));
+  }
+
+  void refusePath(const std::string& why)
+  {
+    NODELET_ERROR("controller: %s", why.c_str());
+    controller_->clearPath();
+    refused_ = why;
+    stop_sent_ = false;
+  }
+
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& p = msg->pose.pose.position;
+    const auto& tw = msg->twist.twist;
+    odom_finite_ = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(explorer_ros::yawOf(msg->pose.pose.orientation)) &&
+                   std::isfinite(tw.linear.x) && std::isfinite(tw.angular.z);
+    last_odom_ = ros::Time::now();
+  }
+
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+  {
+    // The laser's mounting in the base frame, from tf (static; cached per frame).
+    auto it = laser_in_base_.find(msg->header.frame_id);
+    if (it == laser_in_base_.end())
+    {
+      explorer_core::Pose2D t;
+      std::string error;
+      if (!explorer_ros::lookupPose2D(*tf_, base_frame_, msg->header.frame_id, ros::Time(0), t, error))
+      {
+        NODELET_WARN_THROTTLE(kLogPeriod, "controller: scan ignored: %s", error.c_str());
+        return;
+      }
+      it = laser_in_base_.emplace(msg->header.frame_id, t).first;
+    }
+    const explorer_core::Pose2D& t = it->second;
+    const double c = std::cos(t.yaw), s = std::sin(t.yaw);
+    std::vector<Point2> points;
+    points.reserve(msg->ranges.size());
+    for (std::size_t i = 0; i < msg->ranges.size(); ++i)
+    {
+      const double r = msg->ranges[i];
+      if (!std::isfinite(r) || r < msg->range_min || r > msg->range_max)
+        continue;
+      const double a = msg->angle_min + i * msg->angle_increment;
+      const double lx = r * std::cos(a), ly = r * std::sin(a);
+      points.push_back(Point2{t.x + c * lx - s * ly, t.y + s * lx + c * ly});
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    scan_points_ = std::move(points);
+    last_scan_ = ros::Time::now();
+  }
+
+  void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+  {
+    if (msg->header.frame_id != global_frame_)
+    {
+      NODELET_WARN_THROTTLE(kLogPeriod, "controller: map in frame '%s', not '%s': not used for the collision check",
+                            msg->header.frame_id.c_str(), global_frame_.c_str());
+      return;
+    }
+    explorer_core::OccupancyGrid grid;
+    std::string error;
+    if (!explorer_ros::fromRos(*msg, grid, error))
+    {
+      NODELET_WARN_THROTTLE(kLogPeriod, "controller: map refused: %s", error.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    controller_->setMap(grid);
+  }
+
+  void controlCycle(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    double dt = last_cycle_.isZero() ? 1.0 / control_rate_ : (now - last_cycle_).toSec();
+    last_cycle_ = now;
+
+    explorer_core::Pose2D pose;
+    std::string error;
+    const bool have_pose = explorer_ros::lookupPose2D(*tf_, global_frame_, base_frame_, ros::Time(0), pose, error);
+    if (pending_path_)
+    {
+      if (!have_pose)
+      {
+        failStop(now, "waiting for the robot pose to start the path: " + error);
+        return;
+      }
+      std::string why;
+      if (!controller_->setPath(*pending_path_, pose, &why))
+        refusePath("path refused: " + why);
+      else
+        NODELET_INFO("controller: new path, %zu poses, %.2f m", pending_path_->size(), controller_->tracker().length());
+      pending_path_.reset();
+    }
+    if (!controller_->hasPath())
+    {
+      ControlOutput idle;
+      idle.state = refused_.empty() ? ControllerState::IDLE : ControllerState::FAILED;
+      idle.message = refused_.empty() ? "no path" : refused_;
+      publish(idle, now, true);
+      return;
+    }
+    if (controller_->state() == ControllerState::REACHED)
+    {
+      publish(controller_->compute(pose, {}, dt), now, true);
+      return;
+    }
+    // Inputs that make driving unsafe: stop and say why.
+    const double odom_age = last_odom_.isZero() ? INFINITY : (now - last_odom_).toSec();
+    if (odom_age > odom_timeout_)
+      return failStop(now, last_odom_.isZero() ? "no odometry yet" : "odometry stale: " + std::to_string(odom_age) + " s old");
+    if (!odom_finite_)
+      return failStop(now, "odometry has non-finite values");
+    const double scan_age = last_scan_.isZero() ? INFINITY : (now - last_scan_).toSec();
+    if (require_scan_ && scan_age > scan_timeout_)
+      return failStop(now, last_scan_.isZero() ? "no scan yet" : "scan stale: " + std::to_string(scan_age) + " s old");
+    if (!have_pose)
+      return failStop(now, error);
+
+    const ControlOutput out = controller_->compute(pose, require_scan_ || scan_age <= scan_timeout_ ? scan_points_
+                                                                                                   : std::vector<Point2>{},
+                                                   dt);
+    if (out.state == ControllerState::BLOCKED || out.state == ControllerState::FAILED)
+      NODELET_WARN_THROTTLE(kLogPeriod, "controller: %s: %s", toString(out.state), out.message.c_str());
+    if (out.state == ControllerState::REACHED && last_state_ != ControllerState::REACHED)
+      NODELET_INFO("controller: goal reached");
+    publish(out, now, false);
+  }
+
+  void failStop(const ros::Time& now, const std::string& why)
+  {
+    NODELET_WARN_THROTTLE(kLogPeriod, "controller: stopping: %s", why.c_str());
+    controller_->halt();
+    ControlOutput out;
+    out.state = ControllerState::FAILED;
+    out.message = why;
+    publish(out, now, false);
+  }
+
+  /// Publishes cmd_vel (once only for a standing state when stop_once), the status and the markers.
+  void publish(const ControlOutput& out, const ros::Time& now, bool stop_once)
+  {
+    if (!stop_once || !stop_sent_)
+    {
+      geometry_msgs::Twist cmd;
+      cmd.linear.x = out.linear;
+      cmd.angular.z = out.angular;
+      cmd_pub_.publish(cmd);
+    }
+    stop_sent_ = stop_once;
+    last_state_ = out.state;
+
+    explorer_msgs::ControllerStatus status;
+    status.header.stamp = now;
+    status.header.frame_id = global_frame_;
+    status.state = static_cast<uint8_t>(out.state);
+    status.progress = out.progress;
+    status.cross_track_error = out.cross_track_error;
+    status.distance_to_goal = out.distance_to_goal;
+    status.linear_velocity = out.linear;
+    status.angular_velocity = out.angular;
+    status.message = out.message;
+    status_pub_.publish(status);
+
+    if (marker_pub_.getNumSubscribers() == 0)
+      return;
+    visualization_msgs::MarkerArray markers;
+    visualization_msgs::Marker m;
+    m.header = status.header;
+    m.ns = "lookahead";
+    m.id = 0;
+    m.type = visualization_msgs::Marker::SPHERE;
+    m.pose.orientation.w = 1.0;
+    m.pose.position.x = out.carrot.x;
+    m.pose.position.y = out.carrot.y;
+    m.scale.x = m.scale.y = m.scale.z = 0.08;
+    m.color.g = 1.0;
+    m.color.a = 1.0;
+    m.action = out.lookahead > 0.0 ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;
+    markers.markers.push_back(m);
+    visualization_msgs::Marker arc;
+    arc.header = status.header;
+    arc.ns = "predicted_arc";
+    arc.id = 1;
+    arc.type = visualization_msgs::Marker::LINE_STRIP;
+    arc.pose.orientation.w = 1.0;
+    arc.scale.x = 0.02;
+    const bool blocked = out.state == ControllerState::BLOCKED;
+    arc.color.r = blocked ? 1.0 : 0.2;
+    arc.color.g = blocked ? 0.0 : 0.6;
+    arc.color.b = blocked ? 0.0 : 1.0;
+    arc.color.a = 1.0;
+    for (const auto& p : out.predicted_arc)
+    {
+      geometry_msgs::Point q;
+      q.x = p.x;
+      q.y = p.y;
+      arc.points.push_back(q);
+    }
+    arc.action = arc.points.size() >= 2 ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;
+    markers.markers.push_back(arc);
+    marker_pub_.publish(markers);
+  }
+
+  std::unique_ptr<AdaptivePurePursuit> controller_;
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher cmd_pub_, status_pub_, marker_pub_;
+  ros::Subscriber path_sub_, odom_sub_, scan_sub_, map_sub_;
+  ros::Timer timer_;
+  std::mutex mutex_;
+
+  std::string global_frame_, base_frame_;
+  double control_rate_{20.0}, odom_timeout_{0.5}, scan_timeout_{0.5};
+  bool require_scan_{true}, use_map_{false};
+
+  std::unique_ptr<std::vector<explorer_core::Pose2D>> pending_path_;
+  std::string refused_;  // why the last path was refused (FAILED until the next path)
+  std::map<std::string, explorer_core::Pose2D> laser_in_base_;
+  std::vector<Point2> scan_points_;
+  ros::Time last_odom_, last_scan_, last_cycle_;
+  bool odom_finite_{true};
+  bool stop_sent_{false};
+  ControllerState last_state_{ControllerState::IDLE};
+};
+
+}  // namespace explorer_controller
+
+PLUGINLIB_EXPORT_CLASS(explorer_controller::ControllerNodelet, nodelet::Nodelet)

@@ -1,0 +1,210 @@
+// The controller's state machine and command limits, one cycle at a time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "explorer_controller/adaptive_pure_pursuit.h"
+
+using namespace explorer_controller;
+using explorer_core::Pose2D;
+
+namespace
+{
+std::vector<Pose2D> line(double length)
+{
+  std::vector<Pose2D> p;
+  for (double x = 0.0; x <= length + 1e-9; x += 0.1)
+    p.push_back(Pose2D{x, 0.0, 0.0});
+  return p;
+}
+}  // namespace
+
+TEST(AdaptivePurePursuit, RefusesBadParams)
+{
+  ControllerParams p;
+  p.min_lookahead = 2.0;
+  try
+  {
+    AdaptivePurePursuit c(p);
+    FAIL() << "accepted min_lookahead > max_lookahead";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("min_lookahead"), std::string::npos) << e.what();
+  }
+  p = ControllerParams{};
+  p.desired_linear_velocity = 0.8;  // above max_linear_velocity 0.5
+  EXPECT_NE(p.validate().find("desired_linear_velocity"), std::string::npos);
+  p = ControllerParams{};
+  p.robot_radius = NAN;
+  EXPECT_NE(p.validate().find("robot_radius"), std::string::npos);
+  EXPECT_TRUE(ControllerParams{}.validate().empty()) << ControllerParams{}.validate();
+}
+
+TEST(AdaptivePurePursuit, IdleWithoutPathAndAfterAnEmptyOne)
+{
+  AdaptivePurePursuit c{ControllerParams{}};
+  auto out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::IDLE);
+  EXPECT_EQ(out.linear, 0.0);
+  std::string why;
+  ASSERT_TRUE(c.setPath(line(2.0), Pose2D{}, &why));
+  EXPECT_FALSE(c.setPath({}, Pose2D{}, &why));
+  out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::IDLE);
+  EXPECT_EQ(out.linear, 0.0);
+  EXPECT_EQ(out.angular, 0.0);
+}
+
+TEST(AdaptivePurePursuit, NonFinitePoseStopsButKeepsThePath)
+{
+  AdaptivePurePursuit c{ControllerParams{}};
+  ASSERT_TRUE(c.setPath(line(2.0), Pose2D{}, nullptr));
+  for (int i = 0; i < 20; ++i)
+    c.compute(Pose2D{0.0, 0.0, 0.0}, {}, 0.05);
+  auto out = c.compute(Pose2D{NAN, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::FAILED);
+  EXPECT_EQ(out.linear, 0.0);
+  EXPECT_EQ(out.angular, 0.0);
+  EXPECT_NE(out.message.find("not finite"), std::string::npos);
+  // Recovers with the next finite pose, ramping up from zero.
+  out = c.compute(Pose2D{0.0, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_NEAR(out.linear, 0.05, 1e-9);  // one acceleration step
+  // NaN dt and NaN scan points never produce a wild command.
+  out = c.compute(Pose2D{0.0, 0.0, 0.0}, {Point2{NAN, NAN}}, NAN);
+  EXPECT_TRUE(std::isfinite(out.linear) && std::isfinite(out.angular));
+  EXPECT_LE(out.linear, c.params().max_linear_velocity);
+}
+
+TEST(AdaptivePurePursuit, CommandsRespectTheLimits)
+{
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  // A tight zig-zag from a bad start; check every command against the limits.
+  std::vector<Pose2D> path;
+  for (int i = 0; i <= 40; ++i)
+    path.push_back(Pose2D{0.1 * i, (i / 5) % 2 ? 0.3 : -0.3, 0.0});
+  ASSERT_TRUE(c.setPath(path, Pose2D{}, nullptr));
+  Pose2D pose{0.0, 0.2, 0.5};
+  double v_prev = 0.0, w_prev = 0.0;
+  for (int k = 0; k < 400; ++k)
+  {
+    const auto out = c.compute(pose, {}, 0.05);
+    ASSERT_LE(out.linear, p.max_linear_velocity + 1e-12);
+    ASSERT_GE(out.linear, 0.0);
+    ASSERT_LE(std::fabs(out.angular), p.max_angular_velocity + 1e-12);
+    ASSERT_LE(out.linear - v_prev, p.max_linear_acceleration * 0.05 + 1e-12);
+    if (out.state == ControllerState::TRACKING || out.state == ControllerState::ROTATING)
+    {
+      ASSERT_LE(std::fabs(out.angular - w_prev), p.max_angular_acceleration * 0.05 + 1e-12);
+    }
+    v_prev = out.linear;
+    w_prev = out.angular;
+    pose.x += out.linear * 0.05 * std::cos(pose.yaw);
+    pose.y += out.linear * 0.05 * std::sin(pose.yaw);
+    pose.yaw += out.angular * 0.05;
+  }
+}
+
+TEST(AdaptivePurePursuit, OnePosePathIsDrivenTo)
+{
+  ControllerParams p;
+  p.use_goal_yaw = false;
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath({Pose2D{1.0, 0.0, 0.0}}, Pose2D{}, nullptr));
+  Pose2D pose;
+  ControlOutput out;
+  for (int k = 0; k < 200 && out.state != ControllerState::REACHED; ++k)
+  {
+    out = c.compute(pose, {}, 0.05);
+    pose.x += out.linear * 0.05;
+  }
+  EXPECT_EQ(out.state, ControllerState::REACHED);
+  EXPECT_NEAR(pose.x, 1.0, p.xy_goal_tolerance);
+  EXPECT_EQ(out.linear, 0.0);
+  // REACHED holds: zero until a new path.
+  out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::REACHED);
+  EXPECT_EQ(out.linear, 0.0);
+}
+
+TEST(AdaptivePurePursuit, BlockedThenResumesWhenClearOrWithANewPath)
+{
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath(line(3.0), Pose2D{}, nullptr));
+  // A point right in front of the robot's edge.
+  const std::vector<Point2> obstacle{Point2{p.robot_radius + 0.05, 0.0}};
+  auto out = c.compute(Pose2D{}, obstacle, 0.05);
+  EXPECT_EQ(out.state, ControllerState::BLOCKED);
+  EXPECT_EQ(out.linear, 0.0);
+  EXPECT_NE(out.message.find("obstacle"), std::string::npos);
+  out = c.compute(Pose2D{}, obstacle, 0.05);
+  EXPECT_EQ(out.state, ControllerState::BLOCKED);
+  out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_GT(out.linear, 0.0);
+  // A new path always restarts tracking.
+  c.compute(Pose2D{}, obstacle, 0.05);
+  ASSERT_EQ(c.state(), ControllerState::BLOCKED);
+  ASSERT_TRUE(c.setPath(line(3.0), Pose2D{}, nullptr));
+  EXPECT_EQ(c.state(), ControllerState::TRACKING);
+}
+
+TEST(AdaptivePurePursuit, ObstacleBesideSlowsDownButDoesNotStop)
+{
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath(line(5.0), Pose2D{}, nullptr));
+  std::vector<Point2> wall;
+  for (double x = -1.0; x < 3.0; x += 0.02)
+    wall.push_back(Point2{x, p.robot_radius + 0.1});  // 10 cm clearance, parallel
+  ControlOutput out;
+  for (int k = 0; k < 40; ++k)
+    out = c.compute(Pose2D{}, wall, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_NEAR(out.clearance, 0.1, 1e-9);
+  EXPECT_NEAR(out.linear, p.desired_linear_velocity * 0.1 / p.obstacle_slowdown_clearance, 1e-9);
+}
+
+TEST(AdaptivePurePursuit, FinalTurnDoesNotFlipBackToDriving)
+{
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  auto path = line(1.0);
+  path.back().yaw = M_PI / 2;
+  ASSERT_TRUE(c.setPath(path, Pose2D{}, nullptr));
+  // At the goal position (within tolerance): final turn.
+  auto out = c.compute(Pose2D{0.97, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::FINAL_TURN);
+  EXPECT_EQ(out.linear, 0.0);
+  EXPECT_GT(out.angular, 0.0);
+  // Even if the robot is then pushed outside the position tolerance, it keeps turning.
+  out = c.compute(Pose2D{0.9, 0.02, 0.5}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::FINAL_TURN);
+  EXPECT_EQ(out.linear, 0.0);
+  out = c.compute(Pose2D{0.9, 0.02, M_PI / 2 - 0.05}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::REACHED);
+  EXPECT_EQ(out.angular, 0.0);
+}
+
+TEST(AdaptivePurePursuit, StatesMatchTheStatusMessageValues)
+{
+  // explorer_msgs/ControllerStatus: IDLE 0, TRACKING 1, ROTATING 2, FINAL_TURN 3, REACHED 4, BLOCKED 5, FAILED 6.
+  EXPECT_EQ(static_cast<int>(ControllerState::IDLE), 0);
+  EXPECT_EQ(static_cast<int>(ControllerState::TRACKING), 1);
+  EXPECT_EQ(static_cast<int>(ControllerState::ROTATING), 2);
+  EXPECT_EQ(static_cast<int>(ControllerState::FINAL_TURN), 3);
+  EXPECT_EQ(static_cast<int>(ControllerState::REACHED), 4);
+  EXPECT_EQ(static_cast<int>(ControllerState::BLOCKED), 5);
+  EXPECT_EQ(static_cast<int>(ControllerState::FAILED), 6);
+  EXPECT_STREQ(toString(ControllerState::FINAL_TURN), "FINAL_TURN");
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -13,6 +13,7 @@ import sys
 import time
 
 import numpy as np
+import rosgraph
 import rospy
 import yaml
 from explorer_msgs.srv import SaveMap
@@ -62,16 +63,32 @@ def main():
     ap.add_argument("--world", required=True)
     ap.add_argument("--route", required=True)
     ap.add_argument("--results", required=True)
+    ap.add_argument("--speed", default="10.0", help="simulator speed factor")
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit [s]")
     a = ap.parse_args()
+    route = yaml.safe_load(open(a.route))["waypoints"]
+    x, y = route[0][0], route[0][1]
 
     log = open(os.path.join(a.results, "roslaunch.log"), "w")
     launch = subprocess.Popen(
         ["roslaunch", "-p", a.port, "explorer_bringup", "scripted_mapping.launch", "world:=" + a.world,
-         "route:=" + a.route, "results_dir:=" + a.results],
+         "route:=" + a.route, "results_dir:=" + a.results, "x:=%s" % x, "y:=%s" % y, "speed:=" + a.speed],
         stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
     status = 1
     try:
+        # use_sim_time must be on the parameter server before rospy starts, or its clock is wall time.
+        master = rosgraph.Master("/explorer_demo")
+        deadline = time.time() + 60.0
+        while True:
+            try:
+                if master.hasParam("/use_sim_time"):
+                    break
+            except (OSError, rosgraph.MasterException):
+                pass
+            if launch.poll() is not None or time.time() > deadline:
+                print("[explorer] roslaunch did not come up (log: %s)" % log.name, file=sys.stderr)
+                return 1
+            time.sleep(0.2)
         rospy.init_node("explorer_demo", anonymous=True, disable_signals=True)
         state = {"done": False, "map": None}
         rospy.Subscriber("/driver/done", Bool, lambda m: state.update(done=m.data))

@@ -126,11 +126,12 @@
     </visual>
   </link>
 
-  <!-- 2D lidar (RPLidar A2 class) centred on the top plate; the simulator's laser pose matches -->
+  <!-- 2D lidar (RPLidar A2 class) on the middle plate, 0.30 m above base_link: the same pose as
+       config/sim.yaml (laser_x/y/z/yaw) gives the simulated one -->
   <joint name="laser_joint" type="fixed">
     <parent link="base_link"/>
     <child link="laser"/>
-    <origin xyz="0.0 0 0.41" rpy="0 0 0"/>
+    <origin xyz="0.0 0 0.30" rpy="0 0 0"/>
   </joint>
   <link name="laser">
     <visual>

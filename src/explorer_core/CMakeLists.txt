@@ -22,6 +22,7 @@ catkin_package(
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
+  src/bit_rows.cpp
   src/distance_ray_caster.cpp
   src/grid.cpp
   src/inflation.cpp
@@ -37,7 +38,7 @@ install(TARGETS ${PROJECT_NAME}
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t grid ray_casting distance_ray_caster inflation map_io)
+  foreach(t grid ray_casting distance_ray_caster inflation map_io bit_rows)
     catkin_add_gtest(test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(test_${t} ${PROJECT_NAME})
   endforeach()

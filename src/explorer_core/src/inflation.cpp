@@ -1,5 +1,7 @@
 #include "explorer_core/inflation.h"
 
+#include "explorer_core/bit_rows.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -119,22 +121,41 @@ void inflateRegion(const OccupancyGrid& grid, const OccupancyThresholds& thresho
   if (area.empty())
     return;
   const int r = disc.radius_cells;
-  // Obstacles of the region grown by the radius, with zero padding where it leaves the grid, so
-  // that the dilation of the padded patch is exact on the region.
-  const cv::Rect grown(area.x - r, area.y - r, area.width + 2 * r, area.height + 2 * r);
-  cv::Mat patch = cv::Mat::zeros(grown.height, grown.width, CV_8U);
-  const cv::Rect inside = grown & cv::Rect(0, 0, g.width, g.height);
-  const int8_t occ = static_cast<int8_t>(thresholds.occupied_min);
-  for (int y = inside.y; y < inside.y + inside.height; ++y)
+  // The region grown by the radius (clipped to the grid), packed 64 cells to a word: each row's
+  // occupied bits dilated horizontally by 0..R cells; a disc is the union of its row spans, so an
+  // output row is the OR over dy of row y + dy dilated by half_width[dy].
+  const int x0 = std::max(0, area.x - r), x1 = std::min(g.width, area.x + area.width + r);
+  const int y0 = std::max(0, area.y - r), y1 = std::min(g.height, area.y + area.height + r);
+  const int words = packedWords(x1 - x0);
+  const int rows = y1 - y0;
+  std::vector<uint64_t> dil(static_cast<std::size_t>(rows) * (r + 1) * words);
+  auto at = [&](int y, int w) { return dil.data() + (static_cast<std::size_t>(y - y0) * (r + 1) + w) * words; };
+  for (int y = y0; y < y1; ++y)
   {
-    const int8_t* src = grid.data.data() + static_cast<std::size_t>(y) * g.width;
-    uint8_t* dst = patch.ptr<uint8_t>(y - grown.y) + (inside.x - grown.x);
-    for (int x = inside.x; x < inside.x + inside.width; ++x)
-      dst[x - inside.x] = src[x] >= occ ? 255 : 0;
+    packRow(grid.data.data() + static_cast<std::size_t>(y) * g.width + x0, x1 - x0, thresholds, nullptr, nullptr,
+            at(y, 0));
+    for (int w = 1; w <= r; ++w)
+      dilateRowBits(at(y, w - 1), words, at(y, w));
   }
-  cv::Mat dilated;
-  cv::dilate(patch, dilated, disc.kernel(), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  dilated(cv::Rect(r, r, area.width, area.height)).copyTo(inflated(area));
+  std::vector<uint64_t> out(words);
+  for (int y = area.y; y < area.y + area.height; ++y)
+  {
+    std::fill(out.begin(), out.end(), 0);
+    for (int dy = -r; dy <= r; ++dy)
+    {
+      if (y + dy < y0 || y + dy >= y1)
+        continue;
+      const uint64_t* src = at(y + dy, disc.half_width[dy + r]);
+      for (int k = 0; k < words; ++k)
+        out[k] |= src[k];
+    }
+    uint8_t* dst = inflated.ptr<uint8_t>(y);
+    for (int x = area.x; x < area.x + area.width; ++x)
+    {
+      const int b = x - x0;
+      dst[x] = (out[b >> 6] >> (b & 63)) & 1u ? 255 : 0;
+    }
+  }
 }
 
 }  // namespace explorer_core

@@ -1,6 +1,6 @@
 // Frontier benchmark on tiled real maps (issue 3). Prints key=value medians; not a test.
 //
-//   bench_frontiers [MAP.yaml] [--config frontiers.yaml]... [--trials N] [--scaling]
+//   bench_frontiers MAP.yaml [--config frontiers.yaml]... [--trials N] [--scaling] [--cpu-time] [--size N]
 //
 // Builds N x N grids (N = 1000, 2000, 4000) by tiling the map's image and cropping, puts the robot
 // on the clear cell nearest the centre of the first tile, and times (a) detection + clustering +
@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,8 +26,16 @@ using namespace explorer_frontiers;
 
 namespace
 {
+bool g_cpu_time = false;  // --cpu-time: this thread's CPU time instead of wall time (shared machine)
+
 double nowMs()
 {
+  if (g_cpu_time)
+  {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  }
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
@@ -79,7 +88,7 @@ Cell nearestClear(const OccupancyGrid& grid, const FrontierParams& p, Cell c)
 struct Figures
 {
   double detect_ms{0}, update_ms{0}, reach_ms{0};
-  std::size_t clusters{0}, cells{0}, reachable{0};
+  std::size_t clusters{0}, cells{0}, reachable{0}, reached{0};
 };
 
 Figures run(const OccupancyGrid& grid, const FrontierParams& p, const explorer_core::Pose2D& robot, int trials)
@@ -116,6 +125,7 @@ Figures run(const OccupancyGrid& grid, const FrontierParams& p, const explorer_c
   f.reach_ms = median(reach);
   f.clusters = frontiers.size();
   f.cells = detector.frontierCellCount();
+  f.reached = detector.reachedCells();
   for (const Frontier& fr : frontiers)
     f.reachable += fr.reachable;
   return f;
@@ -128,6 +138,7 @@ int main(int argc, char** argv)
   std::vector<std::string> configs;
   int trials = 15;
   bool scaling = false;
+  int only_size = 0;  // --size N: just that size (profiling)
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -137,11 +148,15 @@ int main(int argc, char** argv)
       trials = std::max(1, std::atoi(argv[++i]));
     else if (a == "--scaling")
       scaling = true;
+    else if (a == "--cpu-time")
+      g_cpu_time = true;
+    else if (a == "--size" && i + 1 < argc)
+      only_size = std::atoi(argv[++i]);
     else if (!a.empty() && a[0] != '-')
       map_path = a;
     else
     {
-      std::fprintf(stderr, "usage: bench_frontiers MAP.yaml [--config F.yaml]... [--trials N] [--scaling]\n");
+      std::fprintf(stderr, "usage: bench_frontiers MAP.yaml [--config F.yaml]... [--trials N] [--scaling] [--cpu-time] [--size N]\n");
       return 2;
     }
   }
@@ -173,8 +188,9 @@ int main(int argc, char** argv)
   std::printf("map=%s\nmap_cells=%dx%d\ntrials=%d\n", map_path.c_str(), src.geometry.width, src.geometry.height,
               trials);
 
-  const std::vector<int> sizes = scaling ? std::vector<int>{500, 1000, 1500, 2000, 3000, 4000}
-                                         : std::vector<int>{1000, 2000, 4000};
+  const std::vector<int> sizes = only_size > 0 ? std::vector<int>{only_size}
+                                 : scaling    ? std::vector<int>{500, 1000, 1500, 2000, 3000, 4000}
+                                              : std::vector<int>{1000, 2000, 4000};
   for (const int n : sizes)
   {
     const OccupancyGrid grid = tile(src, n);
@@ -192,7 +208,8 @@ int main(int argc, char** argv)
       std::printf("frontiers_update_%d_ms=%.2f\n", n, f.update_ms);
     std::printf("clusters_%d=%zu\nfrontier_cells_%d=%zu\n", n, f.clusters, n, f.cells);
     if (scaling)
-      std::printf("reach_%d_ms=%.2f\nreachable_clusters_%d=%zu\n", n, f.reach_ms, n, f.reachable);
+      std::printf("reach_%d_ms=%.2f\nreachable_clusters_%d=%zu\nreached_cells_%d=%zu\n", n, f.reach_ms, n, f.reachable,
+                  n, f.reached);
   }
 
   if (scaling)

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
+#include "explorer_core/bit_rows.h"
 #include "explorer_core/ray_casting.h"
 
 namespace explorer_frontiers
@@ -42,86 +44,55 @@ FrontierDetector::FrontierDetector(const FrontierParams& params) : params_(param
   thresholds_ = params_.thresholds();
 }
 
-namespace
-{
-/// Per-row classification flags (1/0), written so that the compiler vectorises the loops: a value
-/// is free when (uint8)v <= free_max (negative values wrap above 127) and occupied when v >= occ.
-inline void unknownRow(const int8_t* row, int width, int free_max, int occ, uint8_t* out)
-{
-  const uint8_t fm = static_cast<uint8_t>(free_max);
-  const int8_t om = static_cast<int8_t>(occ);
-  for (int c = 0; c < width; ++c)
-  {
-    const uint8_t free = static_cast<uint8_t>(row[c]) <= fm;
-    const uint8_t occupied = row[c] >= om;
-    out[c] = static_cast<uint8_t>(1 ^ (free | occupied));
-  }
-}
-
-/// out[c] = in[c-1] | in[c] | in[c+1] on a row padded with one zero on each side.
-inline void dilateRow3(const uint8_t* padded, int width, uint8_t* out)
-{
-  for (int c = 0; c < width; ++c)
-    out[c] = padded[c] | padded[c + 1] | padded[c + 2];
-}
-}  // namespace
-
 void FrontierDetector::findFrontierCells()
 {
   const GridGeometry& g = grid_->geometry;
   const int w = g.width;
   const int h = g.height;
+  const int words = explorer_core::packedWords(w);
   frontier_cells_.clear();
-  // Rolling unknown rows (r-1, r, r+1), padded by one zero cell at each end, and for the
-  // 8-neighbourhood their horizontal 3-dilation: the separable form of the 3x3 kernel.
-  std::vector<uint8_t> unk(3 * (w + 2), 0), hor(3 * w, 0), mark(w + 8, 0);
-  auto unk_row = [&](int r) { return unk.data() + ((r + 3) % 3) * (w + 2); };
-  auto hor_row = [&](int r) { return hor.data() + ((r + 3) % 3) * w; };
+  // Rows are packed 64 cells to a word. Free and unknown bits of rows r-1, r, r+1 roll in a ring;
+  // for the 8-neighbourhood the unknown rows are also dilated by one cell horizontally (the 3x3
+  // kernel is separable). The dilated obstacles stream row by row from explorer_core.
+  std::vector<uint64_t> fre(3 * words), unk(3 * words), unk_h(3 * words);
+  auto ring = [&](std::vector<uint64_t>& v, int r) { return v.data() + ((r + 3) % 3) * words; };
   auto load = [&](int r) {
-    uint8_t* u = unk_row(r);
+    uint64_t* u = ring(unk, r);
     if (r < 0 || r >= h)
-      std::fill(u, u + w + 2, 0);
+      std::fill(u, u + words, 0);
     else
-      unknownRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, params_.free_max, params_.occupied_min,
-                 u + 1);
-    if (params_.neighbourhood == 8)
-      dilateRow3(u, w, hor_row(r));
+      explorer_core::packRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, thresholds_, ring(fre, r), u,
+                             nullptr);
+    explorer_core::dilateRowBits(u, words, ring(unk_h, r));
   };
+  explorer_core::InflatedRowStream inflated(*grid_, thresholds_, disc_);
   load(-1);
   load(0);
-  const uint8_t fm = static_cast<uint8_t>(params_.free_max);
+  const bool eight = params_.neighbourhood == 8;
   for (int r = 0; r < h; ++r)
   {
     load(r + 1);
-    const int8_t* row = grid_->data.data() + static_cast<std::size_t>(r) * w;
-    uint8_t* m = mark.data();
-    if (params_.neighbourhood == 8)
+    const uint64_t* free_bits = ring(fre, r);
+    const uint64_t* above = eight ? ring(unk_h, r + 1) : ring(unk, r + 1);
+    const uint64_t* below = eight ? ring(unk_h, r - 1) : ring(unk, r - 1);
+    const uint64_t* same = ring(unk_h, r);
+    const uint64_t* blocked = nullptr;
+    for (int k = 0; k < words; ++k)
     {
-      const uint8_t* a = hor_row(r - 1);
-      const uint8_t* b = hor_row(r);
-      const uint8_t* c = hor_row(r + 1);
-      for (int x = 0; x < w; ++x)
-        m[x] = static_cast<uint8_t>((static_cast<uint8_t>(row[x]) <= fm) & (a[x] | b[x] | c[x]));
-    }
-    else
-    {
-      const uint8_t* a = unk_row(r - 1) + 1;
-      const uint8_t* b = unk_row(r) + 1;
-      const uint8_t* c = unk_row(r + 1) + 1;
-      for (int x = 0; x < w; ++x)
-        m[x] = static_cast<uint8_t>((static_cast<uint8_t>(row[x]) <= fm) & (a[x] | c[x] | b[x - 1] | b[x + 1]));
-    }
-    // Candidates are rare: skip eight cells at a time, and test only candidates against the
-    // dilated obstacles (a disc of row spans around the cell).
-    for (int x = 0; x < w; x += 8)
-    {
-      uint64_t word;
-      std::memcpy(&word, m + x, 8);  // mark has 8 spare zero bytes past the row
-      if (word == 0)
+      // Free cells next to unknown ones; the dilated obstacles are only computed for rows that
+      // have some.
+      uint64_t cand = free_bits[k] & (above[k] | below[k] | same[k]);
+      if (!cand)
         continue;
-      for (int k = x; k < std::min(w, x + 8); ++k)
-        if (m[k] && !explorer_core::nearObstacle(*grid_, thresholds_, disc_, k, r))
-          frontier_cells_.push_back(static_cast<uint32_t>(static_cast<std::size_t>(r) * w + k));
+      if (!blocked)
+        blocked = inflated.row(r);
+      cand &= ~blocked[k];
+      while (cand)
+      {
+        const int b = __builtin_ctzll(cand);
+        cand &= cand - 1;
+        frontier_cells_.push_back(Cell{k * 64 + b, r});
+      }
     }
   }
 }
@@ -155,52 +126,50 @@ void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
 {
   const GridGeometry& g = grid_->geometry;
   const std::size_t n = frontier_cells_.size();
-  const std::size_t w = static_cast<std::size_t>(g.width);
-  // Run-based labelling on the row-major list: each cell meets its left neighbour (previous entry)
-  // and the cells of the previous row within one column (a pointer that only moves forward).
+  const std::vector<Cell>& fc = frontier_cells_;
+  // Labelling on the row-major list: each cell meets its left neighbour (the previous entry) and
+  // the cells of the previous row within one column (a pointer that only moves forward).
   UnionFind uf(n);
-  std::size_t prev_begin = 0, prev_end = 0, cur_begin = 0;
-  std::size_t cur_row = n ? frontier_cells_[0] / w : 0;
-  std::size_t p = 0;
+  std::size_t prev_begin = 0, prev_end = 0, cur_begin = 0, p = 0;
+  int cur_row = n ? fc[0].y : 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const std::size_t row = frontier_cells_[i] / w;
-    const std::size_t col = frontier_cells_[i] % w;
-    if (row != cur_row)
+    const Cell c = fc[i];
+    if (c.y != cur_row)
     {
-      const bool adjacent = row == cur_row + 1;
+      const bool adjacent = c.y == cur_row + 1;
       prev_begin = adjacent ? cur_begin : i;
-      prev_end = adjacent ? i : i;
+      prev_end = i;
       cur_begin = i;
-      cur_row = row;
+      cur_row = c.y;
       p = prev_begin;
     }
-    if (i > cur_begin && frontier_cells_[i - 1] + 1 == frontier_cells_[i])
+    if (i > cur_begin && fc[i - 1].x + 1 == c.x)
       uf.unite(static_cast<uint32_t>(i - 1), static_cast<uint32_t>(i));
-    while (p < prev_end && frontier_cells_[p] % w + 1 < col)
+    while (p < prev_end && fc[p].x + 1 < c.x)
       ++p;
-    for (std::size_t q = p; q < prev_end && frontier_cells_[q] % w <= col + 1; ++q)
+    for (std::size_t q = p; q < prev_end && fc[q].x <= c.x + 1; ++q)
       uf.unite(static_cast<uint32_t>(q), static_cast<uint32_t>(i));
   }
   // Gather the cells of each component (roots are the smallest member, so order is stable).
   std::vector<uint32_t> comp_of(n), count;
-  std::vector<uint32_t> root_id(n, 0xffffffffu);
   for (std::size_t i = 0; i < n; ++i)
   {
     const uint32_t r = uf.find(static_cast<uint32_t>(i));
-    if (root_id[r] == 0xffffffffu)
+    if (r == i)
     {
-      root_id[r] = static_cast<uint32_t>(count.size());
+      comp_of[i] = static_cast<uint32_t>(count.size());
       count.push_back(0);
     }
-    comp_of[i] = root_id[r];
+    else
+      comp_of[i] = comp_of[r];
     ++count[comp_of[i]];
   }
   std::vector<std::vector<Cell>> comps(count.size());
   for (std::size_t k = 0; k < count.size(); ++k)
     comps[k].reserve(count[k]);
   for (std::size_t i = 0; i < n; ++i)
-    comps[comp_of[i]].push_back(g.cellOf(frontier_cells_[i]));
+    comps[comp_of[i]].push_back(fc[i]);
 
   const double min_cells = params_.min_frontier_length / g.resolution;
   for (auto& cells : comps)
@@ -249,27 +218,51 @@ void FrontierDetector::splitAndEmit(std::vector<Cell>& cells, std::vector<Fronti
   }
   double mx, my, ax, ay;
   principalAxis(cells, mx, my, ax, ay);
-  auto along = [&](const Cell& c) { return (c.x - mx) * ax + (c.y - my) * ay; };
-  const std::size_t mid = cells.size() / 2;
-  std::nth_element(cells.begin(), cells.begin() + mid, cells.end(),
-                   [&](const Cell& a, const Cell& b) { return along(a) < along(b); });
+  auto along = [&](const Cell& c) { return static_cast<float>((c.x - mx) * ax + (c.y - my) * ay); };
   const double diagonal = std::hypot(hi.x - lo.x + 1, hi.y - lo.y + 1) * g.resolution;
   if (diagonal > params_.max_frontier_extent && cells.size() >= 2)
   {
-    // Bisect at the median along the principal axis; nth_element already partitioned the cells.
-    std::vector<Cell> second(cells.begin() + mid, cells.end());
-    cells.resize(mid);
-    splitAndEmit(cells, out);
-    splitAndEmit(second, out);
+    // Cut into k pieces of equal length along the principal axis (one pass); a piece that still
+    // does not fit (a curved frontier) is cut again.
+    float amin = along(cells[0]), amax = amin;
+    for (const Cell& c : cells)
+    {
+      amin = std::min(amin, along(c));
+      amax = std::max(amax, along(c));
+    }
+    const int k = std::max(2, static_cast<int>(std::ceil(diagonal / params_.max_frontier_extent)));
+    const float scale = k / std::max(amax - amin, 1e-3f);
+    std::vector<std::vector<Cell>> pieces(k);
+    for (const Cell& c : cells)
+      pieces[std::min(k - 1, static_cast<int>((along(c) - amin) * scale))].push_back(c);
+    for (auto& piece : pieces)
+      if (!piece.empty())
+      {
+        if (piece.size() == cells.size())  // degenerate projection: halve by count instead
+        {
+          std::vector<Cell> second(piece.begin() + piece.size() / 2, piece.end());
+          piece.resize(piece.size() / 2);
+          splitAndEmit(piece, out);
+          splitAndEmit(second, out);
+          return;
+        }
+        splitAndEmit(piece, out);
+      }
     return;
   }
+  // The median cell along the principal axis.
+  std::vector<std::pair<float, uint32_t>> key(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    key[i] = {along(cells[i]), static_cast<uint32_t>(i)};
+  const std::size_t mid = cells.size() / 2;
+  std::nth_element(key.begin(), key.begin() + mid, key.end());
   Frontier f;
   f.id = static_cast<uint32_t>(out.size());
   f.bbox_min = lo;
   f.bbox_max = hi;
   f.centroid_x = g.origin_x + (mx + 0.5) * g.resolution;
   f.centroid_y = g.origin_y + (my + 0.5) * g.resolution;
-  f.median_cell = cells[mid];
+  f.median_cell = cells[key[mid].second];
   f.cells = std::move(cells);
   f.viewpoint_cell = f.median_cell;
   f.viewpoint = {g.cellCenterX(f.median_cell.x), g.cellCenterY(f.median_cell.y), 0.0};
@@ -279,19 +272,33 @@ void FrontierDetector::splitAndEmit(std::vector<Cell>& cells, std::vector<Fronti
 
 double FrontierDetector::frontierNormalYaw(const Frontier& f) const
 {
-  // Sum of the offsets towards unknown neighbours of the cluster's cells: the mean normal of the
-  // frontier, pointing into the unknown.
+  // Sum of the unit offsets towards unknown neighbours of the cluster's cells: the mean normal of
+  // the frontier, pointing into the unknown.
   const GridGeometry& g = grid_->geometry;
+  const uint8_t fm = static_cast<uint8_t>(params_.free_max);
+  const int8_t om = static_cast<int8_t>(params_.occupied_min);
+  constexpr double kD = 0.70710678118654752;
+  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static const double kUx[8] = {1, -1, 0, 0, kD, kD, -kD, -kD};
+  static const double kUy[8] = {0, 0, 1, -1, kD, -kD, kD, -kD};
   double nx = 0.0, ny = 0.0;
   for (const Cell& c : f.cells)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if ((dx || dy) && g.contains(c.x + dx, c.y + dy) && thresholds_.isUnknown(grid_->at(c.x + dx, c.y + dy)))
-        {
-          const double inv = 1.0 / std::hypot(dx, dy);
-          nx += dx * inv;
-          ny += dy * inv;
-        }
+  {
+    const bool interior = c.x > 0 && c.y > 0 && c.x + 1 < g.width && c.y + 1 < g.height;
+    for (int j = 0; j < 8; ++j)
+    {
+      const int x = c.x + kDx[j], y = c.y + kDy[j];
+      if (!interior && !g.contains(x, y))
+        continue;
+      const int8_t v = grid_->data[static_cast<std::size_t>(y) * g.width + x];
+      if (static_cast<uint8_t>(v) > fm && v < om)
+      {
+        nx += kUx[j];
+        ny += kUy[j];
+      }
+    }
+  }
   if (std::hypot(nx, ny) < 1e-9)
     return 0.0;
   return std::atan2(ny, nx);
@@ -301,8 +308,8 @@ bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& 
 {
   frontiers.clear();
   frontier_cells_.clear();
-  grid_ = nullptr;
   reach_valid_ = false;
+  grid_ = nullptr;
   if (!grid.valid(&error))
   {
     error = "frontiers: " + error;
@@ -320,19 +327,31 @@ bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& 
     disc_ = explorer_core::CellDisc::make(params_.inflationRadius(), g.resolution);
     disc_resolution_ = g.resolution;
   }
-  // Per-map caches for the lazy dilation and the wavefront.
-  tiles_x_ = (g.width + (1 << kTileShift) - 1) >> kTileShift;
-  tiles_y_ = (g.height + (1 << kTileShift) - 1) >> kTileShift;
-  tile_state_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
-  if (clear_.rows != g.height || clear_.cols != g.width)
-    clear_.create(g.height, g.width, CV_8U);
-  if (dist_.size() != g.size())
+  // Forget the previous map's dilated tiles and distances: only the tiles it touched, when the
+  // grid keeps its size; otherwise everything.
+  const int t = 1 << kTileShift;
+  if (cache_width_ == g.width && cache_height_ == g.height)
   {
-    dist_.assign(g.size(), kUnreached);
-    reached_.clear();
+    for (int ty = 0; ty < tiles_y_; ++ty)
+      for (int tx = 0; tx < tiles_x_; ++tx)
+        if (tile_state_[static_cast<std::size_t>(ty) * tiles_x_ + tx])
+          for (int y = ty * t; y < std::min(g.height, (ty + 1) * t); ++y)
+          {
+            uint32_t* row = dist_.data() + static_cast<std::size_t>(y) * g.width;
+            std::fill(row + tx * t, row + std::min(g.width, (tx + 1) * t), kNotDilated);
+          }
   }
   else
-    resetWavefront();
+  {
+    dist_.assign(g.size(), kNotDilated);
+    clear_.create(g.height, g.width, CV_8U);
+    cache_width_ = g.width;
+    cache_height_ = g.height;
+  }
+  reached_.clear();
+  tiles_x_ = (g.width + t - 1) >> kTileShift;
+  tiles_y_ = (g.height + t - 1) >> kTileShift;
+  tile_state_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
 
   findFrontierCells();
   cluster(frontiers);
@@ -353,12 +372,14 @@ void FrontierDetector::ensureTile(int tx, int ty)
   for (int y = roi.y; y < roi.y + roi.height; ++y)
   {
     uint8_t* c = clear_.ptr<uint8_t>(y);
+    uint32_t* d = dist_.data() + static_cast<std::size_t>(y) * g.width;
     const int8_t* v = grid_->data.data() + static_cast<std::size_t>(y) * g.width;
     const bool border_row = y == 0 || y == g.height - 1;
     for (int x = roi.x; x < roi.x + roi.width; ++x)
     {
       const bool free = static_cast<uint8_t>(v[x]) <= fm;
       c[x] = !free || border_row || x == 0 || x == g.width - 1 ? 0 : (c[x] ? 2 : 1);
+      d[x] = c[x] == 0 ? kBlocked : (c[x] == 2 ? kDilatedUnreached : kClearUnreached);
     }
   }
 }
@@ -373,8 +394,9 @@ bool FrontierDetector::isClear(const Cell& c)
 
 void FrontierDetector::resetWavefront()
 {
+  const uint8_t* c = clear_.ptr<uint8_t>(0);
   for (uint32_t i : reached_)
-    dist_[i] = kUnreached;
+    dist_[i] = c[i] == 2 ? kDilatedUnreached : kClearUnreached;
   reached_.clear();
 }
 
@@ -382,7 +404,6 @@ void FrontierDetector::wavefront(std::size_t start)
 {
   const GridGeometry& g = grid_->geometry;
   const int w = g.width;
-  const int mask = (1 << kTileShift) - 1;
   const std::ptrdiff_t off[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
   const uint32_t step[8] = {kStraight, kStraight, kStraight, kStraight, kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   // Dial's bucket queue: edge costs are at most kDiagonal, so kDiagonal + 1 buckets in a ring hold
@@ -402,38 +423,35 @@ void FrontierDetector::wavefront(std::size_t start)
       const uint32_t u = b[k];
       if (dist_[u] != d)
         continue;  // a shorter path reached it after it was queued
-      const int ux = static_cast<int>(u % static_cast<uint32_t>(w));
-      const int uy = static_cast<int>(u / static_cast<uint32_t>(w));
-      // Neighbours may lie in an adjacent tile only when u is on its tile's edge.
-      const int lx = ux & mask, ly = uy & mask;
-      if (lx == 0 || lx == mask || ly == 0 || ly == mask)
-      {
-        const int tx = ux >> kTileShift, ty = uy >> kTileShift;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx)
-          {
-            const int nx = ((ux + dx) >> kTileShift), ny = ((uy + dy) >> kTileShift);
-            if ((nx != tx || ny != ty) && ux + dx >= 0 && uy + dy >= 0 && nx < tiles_x_ && ny < tiles_y_)
-              ensureTile(nx, ny);
-          }
-      }
-      const uint8_t from = clear[u];
       for (int j = 0; j < 8; ++j)
       {
         const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[j]);
-        const uint8_t c = clear[v];
-        // Clear cells always; dilated free cells only on the way out of a dilated start.
-        if (c == 0 || (c == 2 && from != 2))
-          continue;
         const uint32_t nd = d + step[j];
-        if (nd < dist_[v])
+        // One load decides: a distance (relax), blocked, or not yet reached.
+        uint32_t dv = dist_[v];
+        if (dv == kNotDilated)
         {
-          if (dist_[v] == kUnreached)
-            reached_.push_back(static_cast<uint32_t>(v));
-          dist_[v] = nd;
-          bucket[nd % kBuckets].push_back(static_cast<uint32_t>(v));
-          ++pending;
+          ensureTile(static_cast<int>(v % static_cast<std::size_t>(w)) >> kTileShift,
+                     static_cast<int>(v / static_cast<std::size_t>(w)) >> kTileShift);
+          dv = dist_[v];
         }
+        if (dv < kFirstSpecial)
+        {
+          if (nd < dv)
+          {
+            dist_[v] = nd;
+            bucket[nd % kBuckets].push_back(static_cast<uint32_t>(v));
+            ++pending;
+          }
+          continue;
+        }
+        // Clear cells always; dilated free cells only on the way out of a dilated start.
+        if (dv == kBlocked || (dv == kDilatedUnreached && clear[u] != 2))
+          continue;
+        dist_[v] = nd;
+        reached_.push_back(static_cast<uint32_t>(v));
+        bucket[nd % kBuckets].push_back(static_cast<uint32_t>(v));
+        ++pending;
       }
     }
     pending -= b.size();
@@ -511,7 +529,7 @@ void FrontierDetector::placeViewpoint(Frontier& f)
 {
   const GridGeometry& g = grid_->geometry;
   Cell best = f.median_cell;
-  if (dist_[g.index(best)] == kUnreached || clear_.at<uint8_t>(best.y, best.x) != 1)
+  if (dist_[g.index(best)] >= kFirstSpecial || clear_.at<uint8_t>(best.y, best.x) != 1)
   {
     // Nearest reachable clear cell to the median cell (Euclidean), within the search radius.
     const int r = static_cast<int>(std::ceil(params_.viewpoint_search_radius / g.resolution));
@@ -532,7 +550,7 @@ void FrontierDetector::placeViewpoint(Frontier& f)
         const long d2 = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
         if (d2 > static_cast<long>(r) * r || !g.contains(c) || (best_d2 >= 0 && d2 >= best_d2))
           continue;
-        if (dist_[g.index(c)] != kUnreached && clear_.at<uint8_t>(c.y, c.x) == 1)
+        if (dist_[g.index(c)] < kFirstSpecial && clear_.at<uint8_t>(c.y, c.x) == 1)
         {
           best_d2 = d2;
           best = c;
@@ -558,7 +576,7 @@ double FrontierDetector::pathDistance(const Cell& c) const
   if (!reach_valid_ || !grid_ || !grid_->geometry.contains(c))
     return -1.0;
   const uint32_t d = dist_[grid_->geometry.index(c)];
-  return d == kUnreached ? -1.0 : d * (grid_->geometry.resolution / kStraight);
+  return d >= kFirstSpecial ? -1.0 : d * (grid_->geometry.resolution / kStraight);
 }
 
 void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)

@@ -58,8 +58,8 @@ const char* toString(ReachStatus s);
  *     and occupied come from the thresholds, so probabilistic SLAM maps work (12 is free).
  *  2. Clustering. 8-connected components of frontier cells, with size, bounding box and centroid.
  *     Clusters shorter than min_frontier_length [m] are noise and dropped; clusters whose bounding
- *     box diagonal exceeds max_frontier_extent are bisected at their median along the principal
- *     axis until they fit, so a long corridor frontier yields several goals.
+ *     box diagonal exceeds max_frontier_extent are cut into equal lengths along their principal
+ *     axis (again where a piece still does not fit), so a long corridor frontier gives several goals.
  *  3. Viewpoint. The median cell along the cluster's principal axis. It is free and outside the
  *     dilated obstacles by construction; once reachability is known, an unreachable one is
  *     replaced by the nearest reachable cell within viewpoint_search_radius. The heading faces the
@@ -72,8 +72,10 @@ const char* toString(ReachStatus s);
  *     the distinct unknown cells that are not hidden behind an obstacle.
  *
  * Cost: detection is one branch-free pass over the grid (vectorised by the compiler), followed by
- * work proportional to the number of frontier candidates only. Obstacles are dilated lazily, per
- * 64x64 tile, for the tiles the wavefront visits, so the wavefront costs O(reachable free cells).
+ * work proportional to the number of frontier cells: rows are packed 64 cells to a word
+ * (explorer_core/bit_rows.h), so the 3x3 unknown test and the disc dilation of obstacles are a few
+ * word operations per 64 cells. For the wavefront, obstacles are dilated lazily per 64x64 tile,
+ * for the tiles it visits, so it costs O(reachable free cells).
  * Cells on the grid's border are never traversed (so neighbours need no bounds checks).
  */
 class FrontierDetector
@@ -107,6 +109,9 @@ public:
   /// Path distance [m] from the robot to a cell after computeReachability(); -1 when unreachable.
   double pathDistance(const explorer_core::Cell& c) const;
 
+  /// Cells the last wavefront reached (its cost is proportional to this).
+  std::size_t reachedCells() const { return reached_.size(); }
+
   /// True when the cell is free and outside the dilated obstacles (computed on demand).
   bool isClear(const explorer_core::Cell& c);
 
@@ -128,20 +133,27 @@ private:
   double disc_resolution_{0.0};  ///< resolution disc_ was made for
   const explorer_core::OccupancyGrid* grid_{nullptr};
 
-  std::vector<uint32_t> frontier_cells_;  ///< row-major indices of frontier cells, ascending
+  std::vector<explorer_core::Cell> frontier_cells_;  ///< frontier cells in row-major order
 
-  // Lazily dilated obstacles: tile_state_[t] != 0 once the tile's cells of clear_ are valid.
+  // Lazily dilated obstacles: tile_state_[t] != 0 once the tile's cells of clear_ and dist_ are set.
   static constexpr int kTileShift = 6;
   int tiles_x_{0};
   int tiles_y_{0};
   std::vector<uint8_t> tile_state_;
-  cv::Mat clear_;  ///< CV_8U per cell: 0 blocked (not free), 1 free and clear, 2 free but dilated
+  cv::Mat clear_;  ///< CV_8U per cell of a dilated tile: 0 blocked (not free), 1 clear, 2 free but dilated
 
-  // Wavefront distances in steps of kStraight (one cell) and kDiagonal; kUnreached elsewhere.
+  // Wavefront state per cell, in one array so that relaxing a neighbour is one load: a distance
+  // in steps of kStraight (one cell) and kDiagonal, or one of the special values below.
   static constexpr uint32_t kStraight = 10;
   static constexpr uint32_t kDiagonal = 14;
-  static constexpr uint32_t kUnreached = 0xffffffffu;
+  static constexpr uint32_t kFirstSpecial = 0xfffffff0u;      ///< distances are below this
+  static constexpr uint32_t kClearUnreached = 0xfffffff0u;    ///< clear, not reached yet
+  static constexpr uint32_t kDilatedUnreached = 0xfffffff1u;  ///< free but dilated, not reached
+  static constexpr uint32_t kBlocked = 0xfffffff2u;           ///< not free (or on the border)
+  static constexpr uint32_t kNotDilated = 0xfffffff3u;        ///< the cell's tile is not dilated yet
   std::vector<uint32_t> dist_;
+  int cache_width_{0};  ///< grid size dist_ and clear_ were made for
+  int cache_height_{0};
   std::vector<uint32_t> reached_;  ///< cells whose dist_ was set, to reset them cheaply
   bool reach_valid_{false};
 

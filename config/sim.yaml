@@ -45,3 +45,4 @@ odom_angular_noise: 0.0      # [rad/sqrt(rad)]
 odom_linear_scale_error: 0.0 # relative
 odom_yaw_drift: 0.0          # [rad/m]
 seed: 1
+parallel_scan: true          # ray casting in a second thread, pipelined with the physics steps

@@ -12,9 +12,9 @@ namespace explorer_core
 namespace
 {
 /// Below this safe advance [cells] sphere tracing gains too little: traverse cells exactly.
-constexpr float kMinJump = 1.5f;
+constexpr int kMinJump = static_cast<int>(1.5 * 16) + 1;
 /// During exact traversal, a cell with at least this safe advance resumes sphere tracing.
-constexpr float kResumeJump = 3.0f;
+constexpr int kResumeJump = static_cast<int>(3.0 * 16) + 1;
 }  // namespace
 
 DistanceRayCaster::DistanceRayCaster(const GridGeometry& geometry, const cv::Mat& blocked_mask)
@@ -28,24 +28,27 @@ DistanceRayCaster::DistanceRayCaster(const GridGeometry& geometry, const cv::Mat
   // least d - sqrt(2) from every blocked point; a small margin absorbs float rounding.
   const cv::Mat dist = distanceField(blocked_mask, 1.0);
   step_.resize(geometry.size());
-  const float margin = static_cast<float>(std::sqrt(2.0) + 1e-3);
+  const double margin = std::sqrt(2.0) + 1e-3;
   for (int r = 0; r < geometry.height; ++r)
   {
     const uint8_t* m = blocked_mask.ptr<uint8_t>(r);
     const float* d = dist.ptr<float>(r);
-    float* out = step_.data() + geometry.index(0, r);
+    uint16_t* out = step_.data() + geometry.index(0, r);
     for (int c = 0; c < geometry.width; ++c)
-      out[c] = m[c] != 0 ? -1.0f : std::max(0.0f, d[c] - margin);
+    {
+      const double safe = std::max(0.0, d[c] - margin) * kUnits;
+      out[c] = m[c] != 0 ? kBlocked : static_cast<uint16_t>(1.0 + std::min(safe, 65534.0));
+    }
   }
 }
 
 double DistanceRayCaster::clearance(int cx, int cy) const
 {
-  const float s = step_[geometry_.index(cx, cy)];
-  return s <= 0.0f ? 0.0 : s * geometry_.resolution;
+  const uint16_t s = step_[geometry_.index(cx, cy)];
+  return s == kBlocked ? 0.0 : (s - 1) / kUnits * geometry_.resolution;
 }
 
-RayHit DistanceRayCaster::cast(double x, double y, double angle, double max_range) const
+RayHit DistanceRayCaster::cast(double x, double y, double ux, double uy, double max_range) const
 {
   RayHit result;
   const GridGeometry& g = geometry_;
@@ -55,15 +58,15 @@ RayHit DistanceRayCaster::cast(double x, double y, double angle, double max_rang
   int cy = static_cast<int>(std::floor(gy0));
   if (!g.contains(cx, cy))
     return result;  // as castRay: leaves at once, range 0
-  const double ux = std::cos(angle);
-  const double uy = std::sin(angle);
   const double len = max_range / g.resolution;  // [cells]; t below is in cells along the unit ray
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int sx = ux > 0.0 ? 1 : (ux < 0.0 ? -1 : 0);
   const int sy = uy > 0.0 ? 1 : (uy < 0.0 ? -1 : 0);
   // Where the ray leaves the grid rectangle [0, W] x [0, H].
-  const double t_exit_x = sx > 0 ? (g.width - gx0) / ux : (sx < 0 ? -gx0 / ux : kInf);
-  const double t_exit_y = sy > 0 ? (g.height - gy0) / uy : (sy < 0 ? -gy0 / uy : kInf);
+  const double inv_x = sx != 0 ? 1.0 / ux : kInf;
+  const double inv_y = sy != 0 ? 1.0 / uy : kInf;
+  const double t_exit_x = sx > 0 ? (g.width - gx0) * inv_x : (sx < 0 ? -gx0 * inv_x : kInf);
+  const double t_exit_y = sy > 0 ? (g.height - gy0) * inv_y : (sy < 0 ? -gy0 * inv_y : kInf);
   const double t_exit = std::min(t_exit_x, t_exit_y);
   auto noHit = [&](RayHit& r) {
     r.hit = false;
@@ -71,10 +74,11 @@ RayHit DistanceRayCaster::cast(double x, double y, double angle, double max_rang
     return r;
   };
 
-  const float* step = step_.data();
+  const uint16_t* step = step_.data();
+  constexpr double kCellsPerUnit = 1.0 / kUnits;
   const std::size_t width = static_cast<std::size_t>(g.width);
   double t = 0.0;  // ray parameter of the current point, which lies in (or on the border of) cell (cx, cy)
-  if (step[cy * width + cx] < 0.0f)
+  if (step[cy * width + cx] == kBlocked)
   {
     result.hit = true;
     result.cell = Cell{cx, cy};
@@ -83,23 +87,24 @@ RayHit DistanceRayCaster::cast(double x, double y, double angle, double max_rang
   }
   for (;;)
   {
-    float s = step[cy * width + cx];
+    int s = step[cy * width + cx];
     // Sphere tracing: no blocked point lies within s of the current point.
     while (s >= kMinJump)
     {
-      t += s;
+      t += (s - 1) * kCellsPerUnit;
       if (t >= t_exit || t > len)
         return noHit(result);
-      cx = std::min(std::max(static_cast<int>(std::floor(gx0 + ux * t)), 0), g.width - 1);
-      cy = std::min(std::max(static_cast<int>(std::floor(gy0 + uy * t)), 0), g.height - 1);
+      // t < t_exit keeps the point inside [0, W) x [0, H): truncation is floor; clamp rounding.
+      cx = std::min(static_cast<int>(gx0 + ux * t), g.width - 1);
+      cy = std::min(static_cast<int>(gy0 + uy * t), g.height - 1);
       s = step[cy * width + cx];
     }
     // Exact traversal from the point at t, as traverseCells() does from the ray's origin.
-    const double t_delta_x = sx != 0 ? 1.0 / std::abs(ux) : kInf;
-    const double t_delta_y = sy != 0 ? 1.0 / std::abs(uy) : kInf;
-    // Borders are computed from the ray's origin (not px) so that the crossings agree with castRay.
-    double t_max_x = sx > 0 ? (cx + 1 - gx0) / ux : (sx < 0 ? (cx - gx0) / ux : kInf);
-    double t_max_y = sy > 0 ? (cy + 1 - gy0) / uy : (sy < 0 ? (cy - gy0) / uy : kInf);
+    const double t_delta_x = std::abs(inv_x);
+    const double t_delta_y = std::abs(inv_y);
+    // Borders are computed from the ray's origin so that the crossings agree with castRay.
+    double t_max_x = sx > 0 ? (cx + 1 - gx0) * inv_x : (sx < 0 ? (cx - gx0) * inv_x : kInf);
+    double t_max_y = sy > 0 ? (cy + 1 - gy0) * inv_y : (sy < 0 ? (cy - gy0) * inv_y : kInf);
     for (;;)
     {
       if (t_max_x < t_max_y)
@@ -118,8 +123,8 @@ RayHit DistanceRayCaster::cast(double x, double y, double angle, double max_rang
         return noHit(result);
       if (!g.contains(cx, cy))
         return noHit(result);
-      const float c = step[cy * width + cx];
-      if (c < 0.0f)
+      const int c = step[cy * width + cx];
+      if (c == kBlocked)
       {
         result.hit = true;
         result.cell = Cell{cx, cy};

@@ -20,6 +20,13 @@ LaserModel::LaserModel(const LaserConfig& config, uint32_t seed)
     increment_ = config.beams > 1 ? config.fov / (config.beams - 1) : 0.0;
     angle_min_ = -0.5 * config.fov;
   }
+  cos_.resize(static_cast<std::size_t>(config.beams));
+  sin_.resize(static_cast<std::size_t>(config.beams));
+  for (int i = 0; i < config.beams; ++i)
+  {
+    cos_[static_cast<std::size_t>(i)] = std::cos(angle_min_ + i * increment_);
+    sin_[static_cast<std::size_t>(i)] = std::sin(angle_min_ + i * increment_);
+  }
 }
 
 void LaserModel::scan(const World& world, const explorer_core::Pose2D& laser_pose, std::vector<float>& ranges)
@@ -29,10 +36,14 @@ void LaserModel::scan(const World& world, const explorer_core::Pose2D& laser_pos
       config_.no_return_as_range_max ? static_cast<float>(config_.range_max) : std::numeric_limits<float>::infinity();
   const bool noisy = config_.noise_stddev > 0.0;
   const explorer_core::DistanceRayCaster& caster = world.caster();
+  const double c = std::cos(laser_pose.yaw), s = std::sin(laser_pose.yaw);
   for (int i = 0; i < config_.beams; ++i)
   {
-    const double angle = laser_pose.yaw + angle_min_ + i * increment_;
-    const explorer_core::RayHit hit = caster.cast(laser_pose.x, laser_pose.y, angle, config_.range_max);
+    // Beam direction rotated into the world frame.
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double ux = c * cos_[k] - s * sin_[k];
+    const double uy = s * cos_[k] + c * sin_[k];
+    const explorer_core::RayHit hit = caster.cast(laser_pose.x, laser_pose.y, ux, uy, config_.range_max);
     float r;
     if (!hit.hit)
       r = no_return;

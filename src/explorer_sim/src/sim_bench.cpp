@@ -2,7 +2,8 @@
 // with in-process subscribers on /clock, scan, odom, base_pose_ground_truth and /tf so that every
 // message is really published. Needs a ROS master (scripts/bench.d/sim starts one).
 //
-// usage: sim_bench WORLD.yaml [ROUTE.yaml] [--trials N] [--sim-seconds S]
+// usage: sim_bench WORLD.yaml [ROUTE.yaml] [--trials N] [--sim-seconds S] [--clock-only]
+//        [--param key=value ...]   (--clock-only: subscribe /clock alone, to see what delivery costs)
 // Prints key=value lines; the figures are medians over the trials.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -12,6 +13,8 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_msgs/TFMessage.h>
 #include <yaml-cpp/yaml.h>
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -43,9 +46,18 @@ struct Trial
   double span{0.0};  // sim seconds to measure
   int state{0};      // 0 idle, 1 armed, 2 measuring, 3 done
   double sim0{0}, sim1{0};
+  double cpu0{0}, cpu1{0};
   WallClock::time_point wall0, wall1;
   std::atomic<long> scans{0}, odoms{0}, tfs{0}, clocks{0};
 };
+
+/// CPU time [s] of this whole process (simulator, subscribers, roscpp threads).
+double cpuSeconds()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 double median(std::vector<double> v)
 {
@@ -61,6 +73,8 @@ int main(int argc, char** argv)
   std::string world, route;
   int trials = 7;
   double sim_seconds = 60.0;
+  bool clock_only = false;
+  std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>> extra;  // --param key=value, set on the nodelet
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -68,6 +82,30 @@ int main(int argc, char** argv)
       trials = std::max(1, std::atoi(argv[++i]));
     else if (a == "--sim-seconds" && i + 1 < argc)
       sim_seconds = std::max(1.0, std::atof(argv[++i]));
+    else if (a == "--clock-only")
+      clock_only = true;
+    else if (a == "--param" && i + 1 < argc)
+    {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos)
+      {
+        std::fprintf(stderr, "sim_bench: --param wants key=value, got %s\n", kv.c_str());
+        return 2;
+      }
+      // true/false -> bool, an integer -> int, else double.
+      const std::string v = kv.substr(eq + 1);
+      XmlRpc::XmlRpcValue value;
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v == "true" || v == "false")
+        value = XmlRpc::XmlRpcValue(v == "true");
+      else if (end && *end == '\0' && !v.empty())
+        value = XmlRpc::XmlRpcValue(static_cast<int>(n));
+      else
+        value = XmlRpc::XmlRpcValue(std::atof(v.c_str()));
+      extra.emplace_back(kv.substr(0, eq), value);
+    }
     else if (world.empty())
       world = a;
     else
@@ -107,6 +145,7 @@ int main(int argc, char** argv)
       trial.state = 2;
       trial.sim0 = t;
       trial.wall0 = WallClock::now();
+      trial.cpu0 = cpuSeconds();
       trial.scans = trial.odoms = trial.tfs = 0;
     }
     else if (trial.state == 2 && t >= trial.sim0 + trial.span)
@@ -114,23 +153,29 @@ int main(int argc, char** argv)
       trial.state = 3;
       trial.sim1 = t;
       trial.wall1 = WallClock::now();
+      trial.cpu1 = cpuSeconds();
     }
   };
   ros::Subscriber clock_sub = nh.subscribe<rosgraph_msgs::Clock>("/clock", 1000, on_clock);
-  ros::Subscriber scan_sub =
+  ros::Subscriber scan_sub, odom_sub, truth_sub, tf_sub;
+  if (!clock_only)
+  {
+  scan_sub =
       nh.subscribe<sensor_msgs::LaserScan>("scan", 1000, [&](const sensor_msgs::LaserScan::ConstPtr&) { ++trial.scans; });
-  ros::Subscriber odom_sub =
+  odom_sub =
       nh.subscribe<nav_msgs::Odometry>("odom", 1000, [&](const nav_msgs::Odometry::ConstPtr&) { ++trial.odoms; });
-  ros::Subscriber truth_sub = nh.subscribe<nav_msgs::Odometry>("base_pose_ground_truth", 1000,
+  truth_sub = nh.subscribe<nav_msgs::Odometry>("base_pose_ground_truth", 1000,
                                                                [&](const nav_msgs::Odometry::ConstPtr&) {});
-  ros::Subscriber tf_sub =
+  tf_sub =
       nh.subscribe<tf2_msgs::TFMessage>("/tf", 1000, [&](const tf2_msgs::TFMessage::ConstPtr&) { ++trial.tfs; });
+  }
   ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   ros::AsyncSpinner spinner(1);
   spinner.start();
 
   const std::vector<Lidar> lidars{{"sim_rtf", 360, 360.0, 12.0}, {"sim_rtf_1081", 1081, 270.0, 30.0}};
-  std::printf("sim_world=%s\nsim_trials=%d\nsim_trial_sim_seconds=%.0f\n", world.c_str(), trials, sim_seconds);
+  std::printf("sim_world=%s\nsim_trials=%d\nsim_trial_sim_seconds=%.0f\nsim_subscribers=%s\n", world.c_str(), trials,
+              sim_seconds, clock_only ? "clock" : "clock,scan,odom,base_pose_ground_truth,tf");
   for (const Lidar& lidar : lidars)
   {
     const std::string name = "/sim";
@@ -144,6 +189,8 @@ int main(int argc, char** argv)
     ros::param::set(name + "/scan_rate", 10.0);
     // One command per trial keeps the robot turning: no wall-clock command stream to keep up with.
     ros::param::set(name + "/cmd_vel_timeout", 1e6);
+    for (const auto& [key, value] : extra)
+      ros::param::set(name + "/" + key, value);
     nodelet::Loader loader;
     if (!loader.load(name, "explorer_sim/SimulatorNodelet", ros::names::getRemappings(), {}))
     {
@@ -156,7 +203,7 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "sim_bench: %s/set_pose did not appear\n", name.c_str());
       return 1;
     }
-    std::vector<double> rtf, scan_rate, odom_rate;
+    std::vector<double> rtf, cpu_rtf, scan_rate, odom_rate;
     for (int k = 0; k < trials; ++k)
     {
       explorer_msgs::SetRobotPose srv;
@@ -186,12 +233,14 @@ int main(int argc, char** argv)
       const double wall = std::chrono::duration<double>(trial.wall1 - trial.wall0).count();
       const double sim = trial.sim1 - trial.sim0;
       rtf.push_back(sim / wall);
+      cpu_rtf.push_back(sim / (trial.cpu1 - trial.cpu0));
       scan_rate.push_back(trial.scans / sim);
       odom_rate.push_back(trial.odoms / sim);
     }
     std::printf("%s=%.1f\n", lidar.key, median(rtf));
     std::printf("%s_min=%.1f\n%s_max=%.1f\n", lidar.key, *std::min_element(rtf.begin(), rtf.end()), lidar.key,
                 *std::max_element(rtf.begin(), rtf.end()));
+    std::printf("%s_per_cpu_s=%.1f\n", lidar.key, median(cpu_rtf));
     std::printf("%s_scans_per_sim_s=%.2f\n%s_odom_per_sim_s=%.2f\n", lidar.key, median(scan_rate), lidar.key,
                 median(odom_rate));
     std::fflush(stdout);

@@ -184,7 +184,11 @@ StepOutputs Simulator::step()
   out.clock = clock_schedule_.due(time_ns_);
   out.scan = scan_schedule_.due(time_ns_);
   if (out.scan)
-    laser_.scan(world_, laserPose(), ranges_);
+  {
+    scan_pose_ = laserPose();
+    if (!deferred_scans_)
+      laser_.scan(world_, scan_pose_, ranges_);
+  }
   return out;
 }
 

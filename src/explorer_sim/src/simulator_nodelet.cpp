@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -57,9 +58,15 @@ class SimulatorNodelet : public nodelet::Nodelet
 public:
   ~SimulatorNodelet() override
   {
-    running_ = false;
+    {
+      std::lock_guard<std::mutex> lock(scan_mutex_);
+      running_ = false;
+    }
+    scan_cv_.notify_all();
     if (thread_.joinable())
       thread_.join();
+    if (scan_thread_.joinable())
+      scan_thread_.join();
   }
 
 private:
@@ -87,6 +94,7 @@ private:
       return;
     }
     sim_ = std::make_unique<Simulator>(params_, std::move(world));
+    sim_->setDeferredScans(params_.parallel_scan);
     if (sim_->world().overlaps(params_.start_x, params_.start_y, params_.robot_radius))
       NODELET_ERROR("sim: start pose (%.3f, %.3f) puts the robot (radius %.3f m) into an obstacle of %s; it can "
                     "only move out of it",
@@ -119,6 +127,8 @@ private:
                  params_.start_yaw, params_.physics_rate, params_.scan_rate, params_.laser_beams,
                  params_.speed_factor, params_.speed_factor == 0.0 ? " (as fast as possible)" : "");
     running_ = true;
+    if (params_.parallel_scan)
+      scan_thread_ = std::thread(&SimulatorNodelet::scanLoop, this);
     thread_ = std::thread(&SimulatorNodelet::run, this);
   }
 
@@ -193,13 +203,15 @@ private:
         w = sim_->angularVelocity();
         odom_v = sim_->odomLinearVelocity();
         contacts = sim_->contacts();
-        if (out.scan)
-          scan = makeScan(now_ns);
+        if (out.scan && !params_.parallel_scan)
+          scan = makeScan(now_ns, sim_->scan());
       }
+      if (out.scan && params_.parallel_scan)
+        handOverScan(now_ns);
       const ros::Time stamp = toRosTime(now_ns);
       if (out.clock)
         publishClock(now_ns);
-      if (out.scan)
+      if (scan)
         scan_pub_.publish(scan);
       if (out.odom)
         publishOdometry(stamp, truth, odom, v, odom_v, w);
@@ -231,8 +243,48 @@ private:
     }
   }
 
-  /// Called with mutex_ held.
-  sensor_msgs::LaserScan::Ptr makeScan(int64_t now_ns) const
+  /// Queues the due scan for the scan thread, after the previous one is out (one in flight).
+  void handOverScan(int64_t now_ns)
+  {
+    std::unique_lock<std::mutex> lock(scan_mutex_);
+    scan_cv_.wait(lock, [&] { return !scan_pending_ || !running_; });
+    {
+      std::lock_guard<std::mutex> sim_lock(mutex_);
+      scan_pose_ = sim_->scanPose();
+    }
+    scan_ns_ = now_ns;
+    scan_pending_ = true;
+    lock.unlock();
+    scan_cv_.notify_all();
+  }
+
+  /// Scan thread: ray casting runs here, pipelined with the physics steps of the next 1/scan_rate.
+  void scanLoop()
+  {
+    std::vector<float> ranges;
+    for (;;)
+    {
+      explorer_core::Pose2D pose;
+      int64_t ns;
+      {
+        std::unique_lock<std::mutex> lock(scan_mutex_);
+        scan_cv_.wait(lock, [&] { return scan_pending_ || !running_; });
+        if (!running_)
+          return;
+        pose = scan_pose_;
+        ns = scan_ns_;
+      }
+      sim_->takeScan(pose, ranges);
+      scan_pub_.publish(makeScan(ns, ranges));
+      {
+        std::lock_guard<std::mutex> lock(scan_mutex_);
+        scan_pending_ = false;
+      }
+      scan_cv_.notify_all();
+    }
+  }
+
+  sensor_msgs::LaserScan::Ptr makeScan(int64_t now_ns, const std::vector<float>& ranges) const
   {
     sensor_msgs::LaserScan::Ptr msg(new sensor_msgs::LaserScan);
     const LaserModel& laser = sim_->laser();
@@ -245,7 +297,7 @@ private:
     msg->scan_time = static_cast<float>(1.0 / params_.scan_rate);
     msg->range_min = static_cast<float>(params_.laser_range_min);
     msg->range_max = static_cast<float>(params_.laser_range_max);
-    msg->ranges = sim_->scan();
+    msg->ranges = ranges;
     return msg;
   }
 
@@ -290,6 +342,13 @@ private:
   std::mutex mutex_;  ///< guards sim_ between the stepping thread and the callbacks
   std::atomic<bool> running_{false};
   std::thread thread_;
+  // Hand-over to the scan thread (parallel_scan).
+  std::mutex scan_mutex_;
+  std::condition_variable scan_cv_;
+  bool scan_pending_{false};
+  explorer_core::Pose2D scan_pose_;
+  int64_t scan_ns_{0};
+  std::thread scan_thread_;
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, scan_pub_, contacts_pub_, contact_count_pub_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer set_pose_srv_, reset_srv_;

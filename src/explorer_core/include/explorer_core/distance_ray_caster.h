@@ -3,6 +3,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,18 +36,26 @@ public:
    * hit with range to the first blocked cell's border; no hit with range = max_range; a ray leaving
    * the grid has no hit and the range to the grid border; a start outside the grid gives range 0.
    */
-  RayHit cast(double x, double y, double angle, double max_range) const;
+  RayHit cast(double x, double y, double angle, double max_range) const
+  {
+    return cast(x, y, std::cos(angle), std::sin(angle), max_range);
+  }
+  /// The same along the unit direction (cos_a, sin_a), for callers that rotate precomputed beams.
+  RayHit cast(double x, double y, double cos_a, double sin_a, double max_range) const;
 
   const GridGeometry& geometry() const { return geometry_; }
-  bool blocked(int cx, int cy) const { return step_[geometry_.index(cx, cy)] < 0.0f; }
+  bool blocked(int cx, int cy) const { return step_[geometry_.index(cx, cy)] == kBlocked; }
   /// Lower bound [m] on the distance from any point of an in-bounds cell to the nearest blocked
   /// cell (0 next to or on an obstacle; large with no obstacle at all).
   double clearance(int cx, int cy) const;
 
 private:
   GridGeometry geometry_;
-  /// Per cell: -1 when blocked, otherwise a safe advance [cells] from any point of the cell.
-  std::vector<float> step_;
+  /// Per cell: kBlocked, or 1 + a safe advance from any point of the cell in 1/kUnits cells
+  /// (rounded down, capped). 16 bits keep the table small enough to stay in cache.
+  static constexpr uint16_t kBlocked = 0;
+  static constexpr double kUnits = 16.0;
+  std::vector<uint16_t> step_;
 };
 
 }  // namespace explorer_core

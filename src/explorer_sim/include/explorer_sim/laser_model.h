@@ -45,6 +45,7 @@ private:
   LaserConfig config_;
   double angle_min_{0.0};
   double increment_{0.0};
+  std::vector<double> cos_, sin_;  ///< beam directions in the laser frame
   std::mt19937 rng_;
   std::normal_distribution<double> noise_;
 };

@@ -65,6 +65,7 @@ struct SimulatorParams
   double odom_yaw_drift{0.0};      ///< heading bias per metre travelled [rad/m]
 
   int seed{1};  ///< seed of the laser and odometry noise
+  bool parallel_scan{true};  ///< cast a scan's rays in a second thread, pipelined with the physics
 
   /// Empty when valid, otherwise "name = value: why" for the first bad field. `world` is not
   /// checked here (the loader names a missing or bad file).
@@ -125,6 +126,7 @@ void readParams(Get&& get, SimulatorParams& p)
   get("odom_linear_scale_error", p.odom_linear_scale_error);
   get("odom_yaw_drift", p.odom_yaw_drift);
   get("seed", p.seed);
+  get("parallel_scan", p.parallel_scan);
 }
 
 }  // namespace explorer_sim

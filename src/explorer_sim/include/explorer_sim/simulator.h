@@ -17,7 +17,7 @@ namespace explorer_sim
 /// What became due during one physics step (the caller publishes it).
 struct StepOutputs
 {
-  bool scan{false};   ///< scan() holds a new scan taken at time()
+  bool scan{false};   ///< a scan is due at time(): in scan(), or to take with takeScan() when deferred
   bool odom{false};   ///< odometry, ground truth and tf are due
   bool clock{false};  ///< /clock is due
   bool contact{false};  ///< a new contact episode began in this step
@@ -62,6 +62,18 @@ public:
   explorer_core::Pose2D laserPose() const;
 
   const std::vector<float>& scan() const { return ranges_; }
+  /**
+   * With deferred scans, step() only reports that a scan is due (and scanPose() where the laser
+   * was); the caller takes it with takeScan(), which only touches the laser model and the
+   * immutable world, so it may run in another thread concurrently with step() and the other
+   * methods, one takeScan() at a time.
+   */
+  void setDeferredScans(bool deferred) { deferred_scans_ = deferred; }
+  const explorer_core::Pose2D& scanPose() const { return scan_pose_; }
+  void takeScan(const explorer_core::Pose2D& laser_pose, std::vector<float>& ranges)
+  {
+    laser_.scan(world_, laser_pose, ranges);
+  }
   const LaserModel& laser() const { return laser_; }
   uint32_t contacts() const { return contacts_; }
   bool inContact() const { return in_contact_; }
@@ -87,6 +99,8 @@ private:
   LaserModel laser_;
   OdometryModel odom_;
   std::vector<float> ranges_;
+  bool deferred_scans_{false};
+  explorer_core::Pose2D scan_pose_;
   int64_t step_ns_;
   int64_t time_ns_{0};
   int64_t timeout_ns_;

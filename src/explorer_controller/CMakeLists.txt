@@ -68,4 +68,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_controller_follow test/controller_follow.test test/test_controller_follow.cpp)
   target_link_libraries(test_controller_follow ${catkin_LIBRARIES})
   add_dependencies(test_controller_follow ${PROJECT_NAME}_nodelet)
+  # The nodelet driving explorer_sim's robot in the office world (test dependency explorer_sim).
+  add_rostest_gtest(test_controller_sim test/controller_sim.test test/test_controller_sim.cpp)
+  target_link_libraries(test_controller_sim ${catkin_LIBRARIES})
+  add_dependencies(test_controller_sim ${PROJECT_NAME}_nodelet)
 endif()

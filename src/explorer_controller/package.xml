@@ -31,6 +31,8 @@
   <test_depend>rostest</test_depend>
   <build_depend>ompl</build_depend>  <!-- benchmark and tests only -->
   <test_depend>yaml-cpp</test_depend>
+  <test_depend>explorer_sim</test_depend>
+  <test_depend>std_msgs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

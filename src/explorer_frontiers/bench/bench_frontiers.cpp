@@ -185,8 +185,8 @@ int main(int argc, char** argv)
     return 1;
   }
   const OccupancyGrid& src = loaded.grid;
-  std::printf("map=%s\nmap_cells=%dx%d\ntrials=%d\n", map_path.c_str(), src.geometry.width, src.geometry.height,
-              trials);
+  std::fprintf(stderr, "bench_frontiers: %s (%dx%d cells), %d trials, %s\n", map_path.c_str(), src.geometry.width,
+               src.geometry.height, trials, g_cpu_time ? "thread CPU time" : "wall time");
 
   const std::vector<int> sizes = only_size > 0 ? std::vector<int>{only_size}
                                  : scaling    ? std::vector<int>{500, 1000, 1500, 2000, 3000, 4000}

@@ -157,7 +157,7 @@ private:
     std::vector<FrontierGoal> goals;
     for (const auto& f : msg->frontiers)
     {
-      if (!f.reachable)
+      if (!f.reachable || f.blacklisted)
         continue;
       const explorer_core::Pose2D vp = explorer_ros::fromRos(f.viewpoint);
       if (!explorer_core::isFinite(vp) || !insidePolygon(boundary_, vp.x, vp.y))

@@ -1,0 +1,17 @@
+# explorer/ExplorationNodelet: the exploration loop (keys = explorer::LoopParams + the nodelet's own).
+rate: 2.0                     # [Hz] loop steps
+autostart: true               # start when the map and tf arrive (else call ~start)
+return_to_start: false        # drive back to the start pose when exploration is complete
+
+blacklist_radius: 0.6         # [m] around a goal that failed
+blacklist_duration: 180.0     # [s]; 0 = for ever
+progress_timeout: 25.0        # [s] without approaching the goal by min_progress: give it up
+min_progress: 0.25            # [m]
+frontier_match_radius: 1.0    # [m] the goal's frontier still exists if one lies this close
+switch_margin: 1.0            # cost units a new frontier must beat the current one by
+min_switch_interval: 5.0      # [s] between voluntary goal switches
+max_time: 0.0                 # [s] of exploration; 0 = no limit (the launch files set it)
+max_consecutive_failures: 12  # then end with the last failure's outcome
+
+# boundary: [x1, y1, x2, y2, x3, y3, ...]  # optional polygon (map frame) bounding what is explored;
+#                                         # RViz "Publish Point" clicks add vertices too

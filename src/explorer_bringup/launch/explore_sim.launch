@@ -1,0 +1,53 @@
+<!-- Autonomous exploration in the simulator: simulator, mapping, frontiers, planner, controller and
+     the exploration loop in one nodelet manager. Ends by itself when the exploration completes,
+     fails or reaches max_time; results_dir then holds map.pgm/.yaml, coverage.csv, path.csv,
+     summary.yaml, coverage.png and path.png.
+       roslaunch explorer_bringup explore_sim.launch world:=<map yaml> x:=<m> y:=<m> yaw:=<rad>
+         rviz:=<true|false> speed:=<sim speed factor> strategy:=<nearest|farthest|combined>
+         results_dir:=<dir> max_time:=<sim s> -->
+<launch>
+  <arg name="config_dir" default="$(find explorer_bringup)/config"/>
+  <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
+  <arg name="world" default="$(find explorer_bringup)/maps/office.yaml"/>
+  <arg name="x" default="1.5"/>
+  <arg name="y" default="8.0"/>
+  <arg name="yaw" default="0.0"/>
+  <arg name="rviz" default="false"/>
+  <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
+  <arg name="speed" default="5.0" doc="sim seconds per wall second (0: as fast as possible)"/>
+  <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
+  <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
+  <arg name="max_time" default="1800" doc="[sim s] exploration time limit (0: none)"/>
+  <arg name="seed" default="1"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
+
+  <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true">
+    <param name="num_worker_threads" value="6"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="sim" args="load explorer_sim/SimulatorNodelet manager" output="screen"
+        required="true">
+    <rosparam command="load" file="$(arg robot_profile)"/>
+    <rosparam command="load" file="$(arg config_dir)/sim.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="start_x" value="$(arg x)"/>
+    <param name="start_y" value="$(arg y)"/>
+    <param name="start_yaw" value="$(arg yaw)"/>
+    <param name="speed_factor" value="$(arg speed)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <include file="$(find explorer_bringup)/launch/include/stack.launch">
+    <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="robot_profile" value="$(arg robot_profile)"/>
+    <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
+    <arg name="max_time" value="$(arg max_time)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="contact_count" value="/sim/contact_count"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>
+</launch>

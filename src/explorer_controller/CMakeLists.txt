@@ -6,8 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
-set(CATKIN_DEPS explorer_core explorer_msgs explorer_ros roscpp nodelet pluginlib tf2 tf2_ros
-  geometry_msgs nav_msgs sensor_msgs visualization_msgs)
+set(CATKIN_DEPS explorer_core explorer_msgs explorer_ros geometry_msgs nav_msgs nodelet pluginlib roscpp
+  sensor_msgs tf2 tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(OpenCV REQUIRED COMPONENTS core)
 # OMPL (Dubins curves) only for the benchmark and the closed-loop tests, not for the libraries.
@@ -52,6 +52,8 @@ catkin_install_python(PROGRAMS scripts/fake_robot.py DESTINATION ${CATKIN_PACKAG
 if(CATKIN_ENABLE_TESTING)
   find_package(yaml-cpp REQUIRED)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   foreach(t regulation path_tracker collision_checker adaptive_pure_pursuit)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} ${PROJECT_NAME}_core)

@@ -29,6 +29,7 @@
   <exec_depend>tf2_msgs</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <build_depend>ompl</build_depend>  <!-- benchmark and tests only -->
   <test_depend>yaml-cpp</test_depend>
   <test_depend>explorer_sim</test_depend>

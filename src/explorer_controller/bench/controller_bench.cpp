@@ -74,20 +74,21 @@ Summary runAll(const ControllerParams& p, const std::vector<Case>& cases, bool k
   return Summary{median(rms), median(mx), median(sign), median(t), reached, static_cast<int>(cases.size())};
 }
 
-// Median compute time [us] of one control cycle over a run of the S-curve in a corridor.
-double cycleTimeUs(const ControllerParams& p, int scan_points, int trials)
+// Median compute time [us] of one control cycle over a run along a path between two walls at
+// y = +-half_width (lidar points).
+double cycleTimeUs(const ControllerParams& p, int scan_points, int trials, const std::vector<Pose2D>& path,
+                   double half_width)
 {
-  const auto path = sc::sCurvePath(6.0, 0.5, 4.0);
   std::vector<double> per_trial;
   for (int trial = 0; trial < trials; ++trial)
   {
     AdaptivePurePursuit ctl(p);
-    Pose2D pose{0, 0, std::atan(0.5 * 2.0 * M_PI / 4.0)};
+    Pose2D pose = path.front();
     ctl.setPath(path, pose, nullptr);
     std::vector<double> us;
     for (int k = 0; k < 600; ++k)
     {
-      // A corridor 1.6 m wide around the S (walls at y = +-1.2 in the world), as lidar points.
+      // The corridor walls as the lidar sees them.
       std::vector<Point2> scan;
       const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
       for (int i = 0; i < scan_points; ++i)
@@ -97,12 +98,62 @@ double cycleTimeUs(const ControllerParams& p, int scan_points, int trials)
         const double sy = std::sin(wa);
         double r = 8.0;
         if (sy > 1e-6)
-          r = std::min(r, (1.2 - pose.y) / sy);
+          r = std::min(r, (half_width - pose.y) / sy);
         else if (sy < -1e-6)
-          r = std::min(r, (-1.2 - pose.y) / sy);
+          r = std::min(r, (-half_width - pose.y) / sy);
         const double wx = r * std::cos(wa), wy = r * sy;
         scan.push_back(Point2{c * wx + s * wy, -s * wx + c * wy});
       }
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto out = ctl.compute(pose, scan, 0.05);
+      const auto t1 = std::chrono::steady_clock::now();
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      if (out.state == explorer_controller::ControllerState::REACHED)
+        break;
+      pose.x += out.linear * 0.05 * std::cos(pose.yaw + 0.025 * out.angular);
+      pose.y += out.linear * 0.05 * std::sin(pose.yaw + 0.025 * out.angular);
+      pose.yaw += out.angular * 0.05;
+    }
+    per_trial.push_back(median(us));
+  }
+  return median(per_trial);
+}
+// Median compute time [us] of one cycle passing a 0.8 m door on a bent path (lidar by ray casting
+// a grid, the same grid as the controller's map): many points near the swept disc.
+double doorwayCycleUs(const ControllerParams& p, int trials, bool with_map)
+{
+  explorer_core::GridGeometry g;
+  g.width = 100;
+  g.height = 80;
+  g.resolution = 0.05;
+  g.origin_x = -1.0;
+  g.origin_y = -2.0;
+  explorer_core::OccupancyGrid grid(g, explorer_core::kFree);
+  for (int cy = 0; cy < g.height; ++cy)
+  {
+    const double y0 = g.origin_y + cy * g.resolution;
+    if (y0 >= -0.1 - 1e-9 && y0 + g.resolution <= 0.7 + 1e-9)
+      continue;
+    for (int cx = 60; cx < 64; ++cx)
+      grid.at(cx, cy) = explorer_core::kOccupied;
+  }
+  const Pose2D start{0.0, -0.6, 0.0};
+  auto path = sc::dubinsPath(start, Pose2D{1.6, 0.3, 0.0}, 0.5);
+  for (const auto& q : sc::straightPath(1.2))
+    if (q.x > 0.0)
+      path.push_back(Pose2D{1.6 + q.x, 0.3, 0.0});
+  std::vector<double> per_trial;
+  for (int trial = 0; trial < trials; ++trial)
+  {
+    AdaptivePurePursuit ctl(p);
+    if (with_map)
+      ctl.setMap(grid);
+    Pose2D pose = start;
+    ctl.setPath(path, pose, nullptr);
+    std::vector<double> us;
+    for (int k = 0; k < 800; ++k)
+    {
+      const auto scan = sc::scanFromGrid(grid, pose);
       const auto t0 = std::chrono::steady_clock::now();
       const auto out = ctl.compute(pose, scan, 0.05);
       const auto t1 = std::chrono::steady_clock::now();
@@ -125,8 +176,14 @@ int main(int argc, char** argv)
   const ControllerParams defaults;
   const auto cases = trackingCases();
 
-  const double cycle_scan = cycleTimeUs(defaults, 360, trials);
-  const double cycle_noscan = cycleTimeUs(defaults, 0, trials);
+  auto scurve = sc::sCurvePath(6.0, 0.5, 4.0);
+  scurve.front().yaw = std::atan(0.5 * 2.0 * M_PI / 4.0);
+  const double cycle_scan = cycleTimeUs(defaults, 360, trials, scurve, 1.2);
+  const double cycle_noscan = cycleTimeUs(defaults, 0, trials, scurve, 1.2);
+  // Worst case for the collision check: a 0.8 m corridor, every wall point within reach of the arc.
+  const double cycle_narrow = cycleTimeUs(defaults, 360, trials, sc::straightPath(4.0), 0.4);
+  const double cycle_door = doorwayCycleUs(defaults, trials, false);
+  const double cycle_door_map = doorwayCycleUs(defaults, trials, true);
 
   std::printf("## Tracking vs lookahead gain and speed (S-curve + 10 Dubins paths, medians over paths;\n"
               "robot response 0.1 s late + 0.1 s first-order lag)\n\n");
@@ -161,6 +218,9 @@ int main(int argc, char** argv)
   const Summary di = runAll(defaults, cases, false);
   std::printf("\ncontroller_cycle_us=%.2f\n", cycle_scan);
   std::printf("controller_cycle_noscan_us=%.2f\n", cycle_noscan);
+  std::printf("controller_cycle_narrow_us=%.2f\n", cycle_narrow);
+  std::printf("controller_cycle_doorway_us=%.2f\n", cycle_door);
+  std::printf("controller_cycle_doorway_map_us=%.2f\n", cycle_door_map);
   std::printf("controller_xtrack_rms_cm=%.2f\n", d.rms_cm);
   std::printf("controller_xtrack_max_cm=%.2f\n", d.max_cm);
   std::printf("controller_xtrack_rms_ideal_cm=%.2f\n", di.rms_cm);

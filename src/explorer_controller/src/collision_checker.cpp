@@ -49,18 +49,27 @@ ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa
   std::vector<double> d0;  // distance at the start pose
   near.reserve(64);
   double min_d = std::numeric_limits<double>::infinity();
+  // The disc centre stays on the circle of curvature kappa (centre (0, 1/kappa)): a point at least
+  // `radius` from that circle (or, straight ahead, from the x axis) can never be touched.
+  const bool straight = std::fabs(kappa) < 1e-6;
+  const double arc_r = straight ? 0.0 : 1.0 / std::fabs(kappa);
+  const double arc_cy = straight ? 0.0 : 1.0 / kappa;
   for (const Point2& p : points)
   {
     const double d2 = p.x * p.x + p.y * p.y;
     if (!std::isfinite(d2))
       continue;
     min_d = std::min(min_d, d2);
-    if (d2 <= reach2)
-    {
-      near.push_back(p);
-      d0.push_back(std::sqrt(d2));
-    }
+    if (d2 > reach2)
+      continue;
+    const double off = straight ? std::fabs(p.y) : std::fabs(std::hypot(p.x, p.y - arc_cy) - arc_r);
+    if (off >= radius)
+      continue;
+    near.push_back(p);
+    const double d = std::sqrt(d2) - kApproachEpsilon;
+    d0.push_back(d > 0.0 ? d * d : 0.0);  // squared start distance, less the epsilon
   }
+  const double radius2 = radius * radius;
   out.clearance = std::sqrt(min_d) - robot_radius;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   const double map_d0 = use_map ? mapDistance(pose.x, pose.y) : std::numeric_limits<double>::infinity();
@@ -82,8 +91,9 @@ ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa
     bool hit = false;
     for (std::size_t i = 0; i < near.size() && !hit; ++i)
     {
-      const double d = std::hypot(near[i].x - r.x, near[i].y - r.y);
-      hit = d < radius && d < d0[i] - kApproachEpsilon;
+      const double dx = near[i].x - r.x, dy = near[i].y - r.y;
+      const double d2 = dx * dx + dy * dy;
+      hit = d2 < radius2 && d2 < d0[i];
     }
     if (!hit && use_map)
     {

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "explorer_controller/controller_params.h"
 
@@ -54,6 +55,24 @@ TEST(Config, ShippedControllerYamlWithEveryRobotProfileIsValid)
     EXPECT_EQ(p.validate(), "") << profile;
     EXPECT_DOUBLE_EQ(p.robot_radius, 0.177);
   }
+}
+
+TEST(Config, ShippedControllerYamlIsTheStructDefaults)
+{
+  // The benchmark and the closed-loop tests run ControllerParams{}: they measure the shipped config.
+  const std::string dir = CONFIG_DIR;
+  ControllerParams shipped;
+  load(YAML::LoadFile(dir + "/turtlebot2_kobuki.yaml"), shipped);
+  load(YAML::LoadFile(dir + "/controller.yaml"), shipped);
+  ControllerParams defaults;
+  std::vector<std::string> names;
+  explorer_controller::forEachParam(defaults, [&](const char* name, auto&) { names.emplace_back(name); });
+  std::size_t i = 0;
+  std::vector<double> a, b;
+  explorer_controller::forEachParam(shipped, [&](const char*, auto& v) { a.push_back(static_cast<double>(v)); });
+  explorer_controller::forEachParam(defaults, [&](const char*, auto& v) { b.push_back(static_cast<double>(v)); });
+  for (i = 0; i < names.size(); ++i)
+    EXPECT_DOUBLE_EQ(a[i], b[i]) << names[i];
 }
 
 int main(int argc, char** argv)

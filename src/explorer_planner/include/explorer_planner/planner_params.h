@@ -1,0 +1,92 @@
+// Parameters of the Dubins RRT* planner (config/planner.yaml keys = field names). No ROS here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace explorer_planner
+{
+/// How cells of unknown occupancy are treated by the validity checker.
+enum class UnknownPolicy
+{
+  kFree,       ///< unknown is traversable (exploration: the map is refined as the robot drives)
+  kForbidden,  ///< a pose whose centre cell is unknown is invalid
+  kNearStart   ///< forbidden, except within unknown_start_radius of the start
+};
+
+/// Parses "free" | "forbidden" | "near_start"; false for anything else.
+bool parseUnknownPolicy(const std::string& text, UnknownPolicy& policy);
+std::string toString(UnknownPolicy policy);
+
+struct PlannerParams
+{
+  // Robot and map.
+  double turning_radius{0.2};      ///< Dubins minimum turning radius [m] (paper: 0.2 and 0.4)
+  double robot_radius{0.177};      ///< disc footprint [m] (robot profile key)
+  double safety_margin{0.03};      ///< extra clearance beyond robot_radius [m]
+  int free_max{25};                ///< occupancy values in [0, free_max] are free
+  int occupied_min{65};            ///< values >= occupied_min are obstacles
+  std::string unknown_policy{"free"};  ///< free | forbidden | near_start
+  double unknown_start_radius{0.5};    ///< [m] for near_start
+  /// A start inside the inflated zone (but not on an obstacle cell) is accepted; within this radius
+  /// [m] of the start the required clearance is relaxed to the start's own, so the robot can leave.
+  double start_escape_radius{0.3};
+  double goal_tolerance{0.1};      ///< goal position tolerance [m]
+
+  // RRT* (Karaman & Frazzoli 2011) as OMPL implements it.
+  double goal_bias{0.05};          ///< probability of sampling the goal
+  double range{1.0};               ///< maximum extension length [m]
+  double rewire_factor{1.1};       ///< k_rrt = rewire_factor * k_rrt*
+  int max_iterations{1000};        ///< termination: iterations ...
+  double time_budget{0.5};         ///< ... or time [s], whichever comes first
+  /// Stop as soon as the tree's cost is within this fraction of the Dubins lower bound (0.02 = 2%);
+  /// 0 disables early stopping.
+  double early_stop_ratio{0.02};
+  int seed{1};                     ///< RNG seed; the same request with the same seed gives the same tree
+
+  // Post-processing.
+  int shortcut_attempts{150};      ///< random Dubins shortcut attempts after vertex reduction
+  double path_spacing{0.05};       ///< spacing [m] of the returned poses
+
+  /// Checks every value; on failure `why` names the parameter and its value.
+  bool validate(std::string* why = nullptr) const;
+  UnknownPolicy unknownPolicy() const;
+  double clearance() const { return robot_radius + safety_margin; }
+};
+
+/**
+ * Reads every field through `get(name, value)` (overloads for double&, int&, std::string&; each
+ * returns false when the key is absent and leaves the value untouched). One list of keys, used by
+ * the ROS parameter loader and by the YAML loader of the tests and the benchmark.
+ */
+template <class Get>
+void readParams(PlannerParams& p, Get&& get)
+{
+  get("turning_radius", p.turning_radius);
+  get("robot_radius", p.robot_radius);
+  get("safety_margin", p.safety_margin);
+  get("free_max", p.free_max);
+  get("occupied_min", p.occupied_min);
+  get("unknown_policy", p.unknown_policy);
+  get("unknown_start_radius", p.unknown_start_radius);
+  get("start_escape_radius", p.start_escape_radius);
+  get("goal_tolerance", p.goal_tolerance);
+  get("goal_bias", p.goal_bias);
+  get("range", p.range);
+  get("rewire_factor", p.rewire_factor);
+  get("max_iterations", p.max_iterations);
+  get("time_budget", p.time_budget);
+  get("early_stop_ratio", p.early_stop_ratio);
+  get("seed", p.seed);
+  get("shortcut_attempts", p.shortcut_attempts);
+  get("path_spacing", p.path_spacing);
+}
+
+/**
+ * Loads the keys present in one or more YAML files (later files override earlier ones; unknown keys
+ * are ignored, e.g. the robot profile's velocity limits). False with `error` on a parse error or a
+ * value of the wrong type.
+ */
+bool loadParamsYaml(const std::string& path, PlannerParams& params, std::string& error);
+
+}  // namespace explorer_planner

@@ -1,0 +1,900 @@
+#include "explorer_planner/dubins_planner.h"
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "dubins_space.h"
+#include "grid_nearest_neighbors.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace explorer_planner
+{
+using explorer_core::Cell;
+using explorer_core::Pose2D;
+
+const char* toString(PlanStatus status)
+{
+  switch (status)
+  {
+    case PlanStatus::kSuccess:
+      return "SUCCESS";
+    case PlanStatus::kStartInvalid:
+      return "START_INVALID";
+    case PlanStatus::kGoalInvalid:
+      return "GOAL_INVALID";
+    case PlanStatus::kNoSolution:
+      return "NO_SOLUTION";
+    case PlanStatus::kNoMap:
+      return "NO_MAP";
+    case PlanStatus::kInvalidRequest:
+      return "INVALID_REQUEST";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------------------------
+// OMPL console routing
+namespace
+{
+class OmplLogRouter : public ompl::msg::OutputHandler
+{
+public:
+  std::function<void(int, const std::string&)> sink;
+
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* /*filename*/, int /*line*/) override
+  {
+    // Chosen on purpose: forward-only Dubins edges are asymmetric (see docs/planner.md).
+    if (text.find("requires a state space with symmetric distance") != std::string::npos)
+      return;
+    const int lvl = level <= ompl::msg::LOG_DEBUG ? 0 : level == ompl::msg::LOG_INFO ? 1 : level == ompl::msg::LOG_WARN ? 2 : 3;
+    if (sink)
+      sink(lvl, text);
+    else if (lvl >= 2)
+      std::fprintf(stderr, "[ompl] %s\n", text.c_str());
+  }
+};
+
+OmplLogRouter& router()
+{
+  static OmplLogRouter r;
+  return r;
+}
+
+std::once_flag g_ompl_init;
+void initOmpl(int seed)
+{
+  std::call_once(g_ompl_init, [seed] {
+    ompl::msg::useOutputHandler(&router());
+    if (!router().sink)
+      ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // Global seed before any OMPL RNG exists; each query also seeds its own RNGs locally.
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed) + 1u);
+  });
+}
+}  // namespace
+
+void setOmplLogSink(std::function<void(int, const std::string&)> sink)
+{
+  router().sink = std::move(sink);
+  ompl::msg::useOutputHandler(&router());
+  ompl::msg::setLogLevel(router().sink ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dubins helpers on Pose2D
+namespace
+{
+using Se2 = ob::SE2StateSpace::StateType;
+
+void toState(const Pose2D& p, ob::State* s)
+{
+  auto* se2 = s->as<Se2>();
+  se2->setXY(p.x, p.y);
+  se2->setYaw(explorer_core::normalizeAngle(p.yaw));
+}
+Pose2D fromState(const ob::State* s)
+{
+  const auto* se2 = s->as<Se2>();
+  return Pose2D{se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+/// A Dubins space with three scratch states, for work outside OMPL's planners.
+struct DubinsTool
+{
+  explicit DubinsTool(double r) : space(std::make_shared<detail::SafeDubinsStateSpace>(r))
+  {
+    a = space->allocState();
+    b = space->allocState();
+    c = space->allocState();
+  }
+  ~DubinsTool()
+  {
+    space->freeState(a);
+    space->freeState(b);
+    space->freeState(c);
+  }
+  DubinsTool(const DubinsTool&) = delete;
+  DubinsTool& operator=(const DubinsTool&) = delete;
+
+  double distance(const Pose2D& p, const Pose2D& q)
+  {
+    toState(p, a);
+    toState(q, b);
+    return space->distance(a, b);
+  }
+  Pose2D interpolate(const Pose2D& p, const Pose2D& q, double t)
+  {
+    toState(p, a);
+    toState(q, b);
+    space->interpolate(a, b, t, c);
+    return fromState(c);
+  }
+
+  std::shared_ptr<detail::SafeDubinsStateSpace> space;
+  ob::State* a;
+  ob::State* b;
+  ob::State* c;
+};
+
+/**
+ * True when every position of the forward Dubins curve s1->s2 (s1 excluded, s2 included) is valid,
+ * sampled at most `step` [m] apart; samples within a proven-valid radius are skipped.
+ */
+bool checkDubinsEdge(const ob::DubinsStateSpace& space, const ob::State* s1, const ob::State* s2,
+                     const ValidityRule& rule, double step, ob::State* tmp)
+{
+  const double length = space.distance(s1, s2);
+  if (!std::isfinite(length))
+    return false;
+  const auto* p2 = s2->as<Se2>();
+  if (length <= 1e-9)
+    return rule.valid(p2->getX(), p2->getY());
+  ob::DubinsStateSpace::DubinsPath path;
+  bool first = true;
+  const auto* p1 = s1->as<Se2>();
+  double x = p1->getX();
+  double y = p1->getY();
+  double s = 0.0;
+  while (s < length)
+  {
+    // Arc length >= chord, so a move of at most safeRadius stays inside the proven-valid disc.
+    s = std::min(length, s + std::max(step, rule.safeRadius(x, y)));
+    space.interpolate(s1, s2, s / length, first, path, tmp);
+    const auto* p = tmp->as<Se2>();
+    x = p->getX();
+    y = p->getY();
+    if (!rule.valid(x, y))
+      return false;
+  }
+  return true;
+}
+
+bool edgeValid(DubinsTool& tool, const Pose2D& p, const Pose2D& q, const ValidityRule& rule, double step)
+{
+  toState(p, tool.a);
+  toState(q, tool.b);
+  return checkDubinsEdge(*tool.space, tool.a, tool.b, rule, step, tool.c);
+}
+
+// ---------------------------------------------------------------------------------------------
+// OMPL plug-ins
+class GridValidityChecker : public ob::StateValidityChecker
+{
+public:
+  GridValidityChecker(const ob::SpaceInformationPtr& si, const ValidityRule& rule)
+    : ob::StateValidityChecker(si), rule_(rule)
+  {
+  }
+  bool isValid(const ob::State* s) const override
+  {
+    const auto* p = s->as<Se2>();
+    return rule_.valid(p->getX(), p->getY());
+  }
+
+private:
+  const ValidityRule& rule_;
+};
+
+/// Checks Dubins edges at most `step` apart (half a cell) instead of OMPL's 1% of the space extent.
+class DubinsEdgeValidator : public ob::MotionValidator
+{
+public:
+  DubinsEdgeValidator(const ob::SpaceInformationPtr& si, const ValidityRule& rule, double step)
+    : ob::MotionValidator(si)
+    , space_(si->getStateSpace()->as<ob::DubinsStateSpace>())
+    , rule_(rule)
+    , step_(step)
+    , tmp_(si->allocState())
+  {
+  }
+  ~DubinsEdgeValidator() override { si_->freeState(tmp_); }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override
+  {
+    const bool ok = checkDubinsEdge(*space_, s1, s2, rule_, step_, tmp_);
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override
+  {
+    const double length = space_->distance(s1, s2);
+    ob::DubinsStateSpace::DubinsPath path;
+    bool first = true;
+    const int n = std::max(1, static_cast<int>(std::ceil(length / step_)));
+    for (int i = 1; i <= n; ++i)
+    {
+      space_->interpolate(s1, s2, static_cast<double>(i) / n, first, path, tmp_);
+      const auto* p = tmp_->as<Se2>();
+      if (!rule_.valid(p->getX(), p->getY()))
+      {
+        const double t = static_cast<double>(i - 1) / n;
+        if (last_valid.first)
+          space_->interpolate(s1, s2, t, first, path, last_valid.first);
+        last_valid.second = t;
+        ++invalid_;
+        return false;
+      }
+    }
+    ++valid_;
+    return true;
+  }
+
+private:
+  const ob::DubinsStateSpace* space_;
+  const ValidityRule& rule_;
+  double step_;
+  ob::State* tmp_;
+};
+
+/// Uniform samples over the valid cells only (a sample in a wall is wasted work for RRT*), seeded.
+class FreeCellSampler : public ob::StateSampler
+{
+public:
+  FreeCellSampler(const ob::StateSpace* space, std::shared_ptr<const std::vector<Cell>> cells,
+                  const explorer_core::GridGeometry& g, std::uint_fast32_t seed)
+    : ob::StateSampler(space), cells_(std::move(cells)), g_(g)
+  {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* state) override
+  {
+    const Cell& c = (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
+    auto* s = state->as<Se2>();
+    s->setXY(g_.origin_x + (c.x + rng_.uniform01()) * g_.resolution,
+             g_.origin_y + (c.y + rng_.uniform01()) * g_.resolution);
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override
+  {
+    const auto* n = near->as<Se2>();
+    auto* s = state->as<Se2>();
+    s->setXY(n->getX() + rng_.uniformReal(-distance, distance), n->getY() + rng_.uniformReal(-distance, distance));
+    s->setYaw(explorer_core::normalizeAngle(n->getYaw() + rng_.uniformReal(-distance, distance)));
+    space_->enforceBounds(state);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override
+  {
+    const auto* m = mean->as<Se2>();
+    auto* s = state->as<Se2>();
+    s->setXY(m->getX() + rng_.gaussian(0.0, std_dev), m->getY() + rng_.gaussian(0.0, std_dev));
+    s->setYaw(explorer_core::normalizeAngle(m->getYaw() + rng_.gaussian(0.0, std_dev)));
+    space_->enforceBounds(state);
+  }
+
+private:
+  std::shared_ptr<const std::vector<Cell>> cells_;
+  explorer_core::GridGeometry g_;
+};
+
+/// Goal position within a tolerance, heading free; goal-biased samples take a random heading.
+class GoalPoint : public ob::GoalSampleableRegion
+{
+public:
+  GoalPoint(const ob::SpaceInformationPtr& si, double x, double y, double tolerance, std::uint_fast32_t seed)
+    : ob::GoalSampleableRegion(si), x_(x), y_(y)
+  {
+    setThreshold(tolerance);
+    rng_.setLocalSeed(seed);
+  }
+  double distanceGoal(const ob::State* st) const override
+  {
+    const auto* s = st->as<Se2>();
+    return std::hypot(s->getX() - x_, s->getY() - y_);
+  }
+  void sampleGoal(ob::State* st) const override
+  {
+    auto* s = st->as<Se2>();
+    s->setXY(x_, y_);
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+  }
+  unsigned maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
+
+private:
+  double x_, y_;
+  mutable ompl::RNG rng_;
+};
+
+/// RRTstar with a seedable goal-bias RNG and access to its current best path.
+class TrackedRRTstar : public og::RRTstar
+{
+public:
+  using og::RRTstar::RRTstar;
+  void seed(std::uint_fast32_t s) { rng_.setLocalSeed(s); }
+  bool solved() const { return bestGoalMotion_ != nullptr; }
+  /// Start -> goal states of the best solution so far; empty when none.
+  std::vector<Pose2D> bestPath() const
+  {
+    std::vector<Pose2D> path;
+    for (const Motion* m = bestGoalMotion_; m; m = m->parent)
+      path.push_back(fromState(m->state));
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+  std::size_t treeSize() const { return nn_ ? nn_->size() : 0; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Post-processing: our own, since PathSimplifier skips shortcutting for a non-metric space.
+struct PostProcessor
+{
+  DubinsTool& tool;
+  const ValidityRule& rule;
+  double step;
+
+  std::vector<double> lengths(const std::vector<Pose2D>& w)
+  {
+    std::vector<double> l;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i)
+      l.push_back(tool.distance(w[i], w[i + 1]));
+    return l;
+  }
+
+  /// Greedy vertex reduction: from each kept vertex jump to the farthest one whose direct Dubins
+  /// edge is valid and no longer than the detour it replaces.
+  void reduceVertices(std::vector<Pose2D>& w)
+  {
+    if (w.size() < 3)
+      return;
+    const std::vector<double> l = lengths(w);
+    std::vector<double> cum(w.size(), 0.0);
+    for (std::size_t i = 1; i < w.size(); ++i)
+      cum[i] = cum[i - 1] + l[i - 1];
+    std::vector<Pose2D> out{w.front()};
+    std::size_t i = 0;
+    while (i + 1 < w.size())
+    {
+      std::size_t next = i + 1;
+      for (std::size_t j = w.size() - 1; j > i + 1; --j)
+      {
+        const double direct = tool.distance(w[i], w[j]);
+        if (direct <= cum[j] - cum[i] + 1e-9 && edgeValid(tool, w[i], w[j], rule, step))
+        {
+          next = j;
+          break;
+        }
+      }
+      out.push_back(w[next]);
+      i = next;
+    }
+    w.swap(out);
+  }
+
+  /// Random shortcuts between two points anywhere on the path (states taken on the curves, with
+  /// their tangent headings), accepted when all three new edges are valid and the path gets shorter.
+  void shortcut(std::vector<Pose2D>& w, int attempts, std::mt19937& rng,
+                const std::chrono::steady_clock::time_point& deadline)
+  {
+    for (int a = 0; a < attempts && w.size() >= 2; ++a)
+    {
+      if (std::chrono::steady_clock::now() >= deadline)
+        return;
+      const std::vector<double> l = lengths(w);
+      std::vector<double> cum(w.size(), 0.0);
+      for (std::size_t i = 1; i < w.size(); ++i)
+        cum[i] = cum[i - 1] + l[i - 1];
+      const double total = cum.back();
+      if (total <= 1e-6)
+        return;
+      std::uniform_real_distribution<double> u(0.0, total);
+      double s1 = u(rng);
+      double s2 = u(rng);
+      if (s1 > s2)
+        std::swap(s1, s2);
+      if (s2 - s1 < 1e-3)
+        continue;
+      const auto seg = [&](double s) {
+        std::size_t k = static_cast<std::size_t>(std::upper_bound(cum.begin(), cum.end(), s) - cum.begin());
+        return std::min(k == 0 ? 0 : k - 1, w.size() - 2);
+      };
+      const std::size_t k = seg(s1);
+      const std::size_t m = seg(s2);
+      if (k == m)
+        continue;
+      const Pose2D A = l[k] > 0 ? tool.interpolate(w[k], w[k + 1], (s1 - cum[k]) / l[k]) : w[k];
+      const Pose2D B = l[m] > 0 ? tool.interpolate(w[m], w[m + 1], (s2 - cum[m]) / l[m]) : w[m];
+      const double before = cum[m + 1] - cum[k];
+      const double d1 = tool.distance(w[k], A);
+      const double d2 = tool.distance(A, B);
+      const double d3 = tool.distance(B, w[m + 1]);
+      if (d1 + d2 + d3 >= before - 1e-4)
+        continue;
+      if (!edgeValid(tool, A, B, rule, step) || !edgeValid(tool, w[k], A, rule, step) ||
+          !edgeValid(tool, B, w[m + 1], rule, step))
+        continue;
+      std::vector<Pose2D> out(w.begin(), w.begin() + static_cast<long>(k) + 1);
+      out.push_back(A);
+      out.push_back(B);
+      out.insert(out.end(), w.begin() + static_cast<long>(m) + 1, w.end());
+      w.swap(out);
+    }
+  }
+};
+
+}  // namespace
+
+double dubinsDistance(const Pose2D& a, const Pose2D& b, double r)
+{
+  DubinsTool tool(r);
+  return tool.distance(a, b);
+}
+
+double dubinsDistanceToPoint(const Pose2D& a, double bx, double by, double r)
+{
+  DubinsTool tool(r);
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 360; ++i)
+    best = std::min(best, tool.distance(a, Pose2D{bx, by, -M_PI + i * M_PI / 180.0}));
+  return best;
+}
+
+std::vector<Pose2D> sampleDubins(const Pose2D& a, const Pose2D& b, double r, double spacing)
+{
+  DubinsTool tool(r);
+  std::vector<Pose2D> out;
+  const double length = tool.distance(a, b);
+  if (!(length > 1e-9))
+    return out;
+  const int n = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+  toState(a, tool.a);
+  toState(b, tool.b);
+  ob::DubinsStateSpace::DubinsPath path;
+  bool first = true;
+  for (int i = 0; i < n; ++i)
+  {
+    tool.space->interpolate(tool.a, tool.b, static_cast<double>(i) / n, first, path, tool.c);
+    out.push_back(fromState(tool.c));
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+DubinsPlanner::DubinsPlanner(const PlannerParams& params) : params_(params)
+{
+  std::string why;
+  if (!params_.validate(&why))
+    throw std::invalid_argument("explorer_planner: " + why);
+  thresholds_.free_max = params_.free_max;
+  thresholds_.occupied_min = params_.occupied_min;
+  initOmpl(params_.seed);
+}
+
+void DubinsPlanner::setMap(const explorer_core::OccupancyGrid& grid)
+{
+  auto snapshot = std::make_shared<const MapSnapshot>(grid, thresholds_);
+  std::lock_guard<std::mutex> lock(map_mutex_);
+  map_ = std::move(snapshot);
+}
+
+bool DubinsPlanner::hasMap() const { return map() != nullptr; }
+
+std::shared_ptr<const MapSnapshot> DubinsPlanner::map() const
+{
+  std::lock_guard<std::mutex> lock(map_mutex_);
+  return map_;
+}
+
+namespace
+{
+std::string fmtPose(const Pose2D& p)
+{
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << "(" << p.x << ", " << p.y << ", " << p.yaw << ")";
+  return s.str();
+}
+
+/// Why a pose is refused, or empty when it is valid.
+std::string poseProblem(const ValidityRule& rule, const Pose2D& p, double required)
+{
+  const auto& g = rule.map().geometry();
+  if (!explorer_core::isFinite(p))
+    return "is not finite";
+  if (!g.containsWorld(p.x, p.y))
+    return "is outside the map (" + g.describe() + ")";
+  const Cell c = g.worldToCell(p.x, p.y);
+  std::ostringstream s;
+  s << "(cell " << c.x << "," << c.y << ")";
+  if (rule.map().obstacle(c.x, c.y))
+    return "is inside an obstacle " + s.str();
+  if (rule.valid(p.x, p.y))
+    return "";
+  if (rule.map().unknown(c.x, c.y) && rule.margin(p.x, p.y) == -std::numeric_limits<double>::infinity())
+    return "is in unknown space, which unknown_policy forbids " + s.str();
+  s.precision(3);
+  s << ": clearance " << rule.map().clearance(c.x, c.y) << " m < " << required << " m";
+  return "is too close to an obstacle " + s.str();
+}
+
+double pathLength(DubinsTool& tool, const std::vector<Pose2D>& w)
+{
+  double l = 0.0;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i)
+    l += tool.distance(w[i], w[i + 1]);
+  return l;
+}
+
+/// Ends the path exactly at the goal when a valid Dubins edge gets there (heading free: the
+/// heading of the last vertex or the direction to the goal, whichever gives the shorter edge).
+void finishAtGoal(DubinsTool& tool, const ValidityRule& rule, double step, std::vector<Pose2D>& w, const Pose2D& goal,
+                  bool use_heading)
+{
+  const Pose2D last = w.back();
+  if (std::hypot(last.x - goal.x, last.y - goal.y) < 1e-6 &&
+      (!use_heading || std::abs(explorer_core::normalizeAngle(last.yaw - goal.yaw)) < 1e-6))
+    return;
+  std::vector<Pose2D> candidates;
+  if (use_heading)
+    candidates.push_back(goal);
+  else
+  {
+    candidates.push_back(Pose2D{goal.x, goal.y, last.yaw});
+    candidates.push_back(Pose2D{goal.x, goal.y, std::atan2(goal.y - last.y, goal.x - last.x)});
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const Pose2D* chosen = nullptr;
+  for (const Pose2D& c : candidates)
+  {
+    const double d = tool.distance(last, c);
+    if (d < best && edgeValid(tool, last, c, rule, step))
+    {
+      best = d;
+      chosen = &c;
+    }
+  }
+  if (chosen)
+    w.push_back(*chosen);
+}
+
+/// First pose at or after `from` that is invalid, testing points at most half a cell apart between
+/// consecutive poses (a failure between i and i+1 reports i+1); -1 when all pass.
+int blockedIndex(const ValidityRule& rule, const std::vector<Pose2D>& path, std::size_t from)
+{
+  const double step = 0.5 * rule.map().geometry().resolution;
+  for (std::size_t i = from; i < path.size(); ++i)
+  {
+    if (!rule.valid(path[i].x, path[i].y))
+      return static_cast<int>(i);
+    if (i + 1 < path.size())
+    {
+      const double d = std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+      const int n = static_cast<int>(std::ceil(d / step));
+      for (int k = 1; k < n; ++k)
+      {
+        const double t = static_cast<double>(k) / n;
+        if (!rule.valid(path[i].x + t * (path[i + 1].x - path[i].x), path[i].y + t * (path[i + 1].y - path[i].y)))
+          return static_cast<int>(i + 1);
+      }
+    }
+  }
+  return -1;
+}
+
+std::vector<Pose2D> interpolatePath(const std::vector<Pose2D>& w, double r, double spacing)
+{
+  std::vector<Pose2D> out;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i)
+  {
+    const auto part = sampleDubins(w[i], w[i + 1], r, spacing);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  if (!w.empty())
+    out.push_back(w.back());
+  return out;
+}
+}  // namespace
+
+PlanResult DubinsPlanner::plan(const PlanRequest& req) const
+{
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  PlanResult result;
+  const PlannerParams& P = params_;
+
+  const double budget = req.time_budget > 0.0 ? req.time_budget : P.time_budget;
+  const int max_iter = req.max_iterations > 0 ? req.max_iterations : P.max_iterations;
+  const double early = req.early_stop_ratio >= 0.0 ? req.early_stop_ratio : P.early_stop_ratio;
+  if (!std::isfinite(req.time_budget) || !std::isfinite(req.early_stop_ratio))
+  {
+    result.status = PlanStatus::kInvalidRequest;
+    result.message = "planner: time_budget and early_stop_ratio must be finite";
+    return result;
+  }
+  const auto map = this->map();
+  if (!map)
+  {
+    result.status = PlanStatus::kNoMap;
+    result.message = "planner: no map received yet";
+    return result;
+  }
+  const auto& g = map->geometry();
+  const ValidityRule rule(*map, P, req.start);
+  const std::string start_problem = poseProblem(rule, req.start, P.clearance());
+  if (!start_problem.empty())
+  {
+    result.status = PlanStatus::kStartInvalid;
+    result.message = "planner: start " + fmtPose(req.start) + " " + start_problem;
+    return result;
+  }
+  const std::string goal_problem = poseProblem(rule, req.goal, P.clearance());
+  if (!goal_problem.empty())
+  {
+    result.status = PlanStatus::kGoalInvalid;
+    result.message = "planner: goal " + fmtPose(req.goal) + " " + goal_problem;
+    return result;
+  }
+
+  DubinsTool tool(P.turning_radius);
+  const double step = 0.5 * g.resolution;
+  const Pose2D start{req.start.x, req.start.y, explorer_core::normalizeAngle(req.start.yaw)};
+  const Pose2D goal{req.goal.x, req.goal.y, explorer_core::normalizeAngle(req.goal.yaw)};
+  result.stats.lower_bound = req.use_goal_heading ? tool.distance(start, goal)
+                                                  : dubinsDistanceToPoint(start, goal.x, goal.y, P.turning_radius);
+  PostProcessor post{tool, rule, step};
+  std::mt19937 shortcut_rng(static_cast<std::uint32_t>(P.seed) * 2654435761u + 17u);
+
+  // Post-processing shared by the final path and the benchmark checkpoints.
+  auto postProcess = [&](std::vector<Pose2D> w, bool finish, Clock::time_point deadline) {
+    if (finish)
+      finishAtGoal(tool, rule, step, w, goal, req.use_goal_heading);
+    post.reduceVertices(w);
+    post.shortcut(w, P.shortcut_attempts, shortcut_rng, deadline);
+    post.reduceVertices(w);
+    return w;
+  };
+
+  // Trivial query: already at the goal.
+  if (std::hypot(goal.x - start.x, goal.y - start.y) <= P.goal_tolerance &&
+      (!req.use_goal_heading || result.stats.lower_bound <= P.goal_tolerance))
+  {
+    result.waypoints = {start};
+    finishAtGoal(tool, rule, step, result.waypoints, goal, req.use_goal_heading);
+    result.path = interpolatePath(result.waypoints, P.turning_radius, P.path_spacing);
+    result.stats.final_length = pathLength(tool, result.waypoints);
+    result.stats.first_solution_time = result.stats.planning_time = elapsed();
+    result.status = PlanStatus::kSuccess;
+    result.message = "planner: start is within goal_tolerance of the goal";
+    return result;
+  }
+
+  // OMPL problem: bounds from the map, our validity checker, motion validator and sampler.
+  auto space = std::make_shared<detail::SafeDubinsStateSpace>(P.turning_radius);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, g.origin_x);
+  bounds.setHigh(0, g.origin_x + g.width * g.resolution);
+  bounds.setLow(1, g.origin_y);
+  bounds.setHigh(1, g.origin_y + g.height * g.resolution);
+  space->setBounds(bounds);
+  auto cells = std::make_shared<std::vector<Cell>>();
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+      if (rule.valid(g.cellCenterX(cx), g.cellCenterY(cy)))
+        cells->push_back(Cell{cx, cy});
+  if (cells->empty())
+    cells->push_back(g.worldToCell(start.x, start.y));
+  const auto seed = static_cast<std::uint_fast32_t>(P.seed);
+  space->setStateSamplerAllocator([cells, g, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u);
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, rule));
+  si->setMotionValidator(std::make_shared<DubinsEdgeValidator>(si, rule, step));
+  si->setStateValidityCheckingResolution(std::min(1.0, step / std::max(1e-9, space->getMaximumExtent())));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  {
+    ob::ScopedState<> s(space);
+    toState(start, s.get());
+    pdef->addStartState(s);
+  }
+  if (req.use_goal_heading)
+  {
+    auto gs = std::make_shared<ob::GoalState>(si);
+    ob::ScopedState<> s(space);
+    toState(goal, s.get());
+    gs->setState(s);
+    gs->setThreshold(P.goal_tolerance);
+    pdef->setGoal(gs);
+  }
+  else
+    pdef->setGoal(std::make_shared<GoalPoint>(si, goal.x, goal.y, P.goal_tolerance, seed * 104729u + 3u));
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ob::Cost(early > 0.0 ? result.stats.lower_bound * (1.0 + early)
+                                                   : -std::numeric_limits<double>::infinity()));
+  pdef->setOptimizationObjective(objective);
+  double first_solution = -1.0;
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
+        if (first_solution < 0.0)
+          first_solution = elapsed();
+      });
+
+  auto planner = std::make_shared<TrackedRRTstar>(si);
+  planner->setGoalBias(P.goal_bias);
+  planner->setRange(P.range);
+  planner->setRewireFactor(P.rewire_factor);
+  planner->setProblemDefinition(pdef);
+  detail::nn_layout = detail::NnLayout{g.origin_x, g.origin_y, g.width * g.resolution, g.height * g.resolution,
+                                       std::max(0.5, 2.0 * P.turning_radius)};
+  planner->setNearestNeighbors<detail::GridNearestNeighbors>();
+  planner->seed(seed * 31u + 5u);
+
+  // Termination: iterations or time, whichever first (RRT* checks this once per iteration); the
+  // last 10% of the budget is kept for post-processing.
+  const double rrt_budget = 0.9 * budget;
+  std::vector<int> iter_cp = req.iteration_checkpoints;
+  std::vector<double> time_cp = req.time_checkpoints;
+  std::sort(iter_cp.begin(), iter_cp.end());
+  std::sort(time_cp.begin(), time_cp.end());
+  std::vector<std::pair<Checkpoint, std::vector<Pose2D>>> snaps;
+  std::size_t next_iter = 0, next_time = 0;
+  double last_checked_cost = std::numeric_limits<double>::quiet_NaN();
+  const ob::PlannerTerminationCondition ptc([&] {
+    const unsigned it = planner->numIterations();
+    const double t = elapsed();
+    while (next_iter < iter_cp.size() && static_cast<int>(it) >= iter_cp[next_iter])
+    {
+      Checkpoint c;
+      c.at = iter_cp[next_iter++];
+      snaps.emplace_back(c, planner->bestPath());
+    }
+    while (next_time < time_cp.size() && t >= time_cp[next_time])
+    {
+      Checkpoint c;
+      c.is_time = true;
+      c.at = time_cp[next_time++];
+      snaps.emplace_back(c, planner->bestPath());
+    }
+    if (static_cast<int>(it) >= max_iter || t >= rrt_budget)
+      return true;
+    // Early stop: when the tree's best path improves, vertex reduction alone (cheap) may already
+    // bring it within early_stop_ratio of the Dubins lower bound; RRT*'s own cost rarely gets there.
+    if (early > 0.0 && planner->solved() && planner->bestCost().value() != last_checked_cost)
+    {
+      last_checked_cost = planner->bestCost().value();
+      std::vector<Pose2D> w = planner->bestPath();
+      finishAtGoal(tool, rule, step, w, goal, req.use_goal_heading);
+      post.reduceVertices(w);
+      if (pathLength(tool, w) <= (1.0 + early) * result.stats.lower_bound)
+        return true;
+    }
+    return false;
+  });
+  const ob::PlannerStatus status = planner->solve(ptc);
+
+  result.stats.iterations = planner->numIterations();
+  result.stats.tree_nodes = static_cast<unsigned>(planner->treeSize());
+  result.stats.first_solution_time = first_solution;
+  {
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    for (unsigned v = 0; v < data.numVertices(); ++v)
+    {
+      std::vector<unsigned> out;
+      data.getEdges(v, out);
+      for (unsigned e : out)
+        result.tree.emplace_back(fromState(data.getVertex(v).getState()), fromState(data.getVertex(e).getState()));
+    }
+  }
+
+  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+  std::vector<Pose2D> raw;
+  if (exact || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+  {
+    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (const ob::State* s : path->getStates())
+      raw.push_back(fromState(s));
+  }
+  if (raw.empty() || (!exact && raw.size() < 2))
+  {
+    result.status = PlanStatus::kNoSolution;
+    result.message = "planner: no path to the goal after " + std::to_string(result.stats.iterations) + " iterations";
+    result.stats.planning_time = elapsed();
+    return result;
+  }
+  result.stats.cost = pathLength(tool, raw);
+
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  std::vector<Pose2D> w = postProcess(raw, exact, deadline);
+  std::vector<Pose2D> poses = interpolatePath(w, P.turning_radius, P.path_spacing);
+  // Revalidation of what is returned, with the very check firstBlockedIndex() applies, so that a
+  // fresh path is never reported blocked on the map it was planned on. Sampling the curves at other
+  // points than the edge checks did can touch a cell they skipped: then the RRT* path is tried.
+  if (blockedIndex(rule, poses, 0) >= 0)
+  {
+    w = raw;
+    poses = interpolatePath(w, P.turning_radius, P.path_spacing);
+    if (blockedIndex(rule, poses, 0) >= 0)
+    {
+      result.status = PlanStatus::kNoSolution;
+      result.message = "planner: the path failed revalidation at the output spacing";
+      result.stats.planning_time = elapsed();
+      return result;
+    }
+  }
+  result.waypoints = w;
+  result.path = std::move(poses);
+  result.stats.final_length = pathLength(tool, w);
+  result.partial = !exact;
+  result.status = exact ? PlanStatus::kSuccess : PlanStatus::kNoSolution;
+  {
+    std::ostringstream s;
+    s.precision(3);
+    s << std::fixed << "planner: " << (exact ? "path" : "partial path (goal not reached)") << " of "
+      << result.stats.final_length << " m (lower bound " << result.stats.lower_bound << " m) after "
+      << result.stats.iterations << " iterations";
+    result.message = s.str();
+  }
+  result.stats.planning_time = elapsed();
+
+  // Benchmark checkpoints, post-processed outside the timed part.
+  for (auto& [c, path] : snaps)
+  {
+    c.solved = !path.empty();  // bestPath() is empty until the tree reaches the goal
+    if (c.solved)
+    {
+      c.raw_length = pathLength(tool, path);
+      c.length = pathLength(tool, postProcess(path, true, Clock::time_point::max()));
+    }
+    result.checkpoints.push_back(c);
+  }
+  for (; next_iter < iter_cp.size(); ++next_iter)
+    result.checkpoints.push_back(Checkpoint{false, static_cast<double>(iter_cp[next_iter]), false, 0.0, 0.0});
+  for (; next_time < time_cp.size(); ++next_time)
+    result.checkpoints.push_back(Checkpoint{true, time_cp[next_time], false, 0.0, 0.0});
+  return result;
+}
+
+int DubinsPlanner::firstBlockedIndex(const std::vector<Pose2D>& path, const Pose2D& robot, std::size_t from_index) const
+{
+  const auto map = this->map();
+  if (!map)
+    return -1;
+  const ValidityRule rule(*map, params_, robot);
+  return blockedIndex(rule, path, from_index);
+}
+
+}  // namespace explorer_planner

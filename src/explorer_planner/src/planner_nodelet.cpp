@@ -1,0 +1,505 @@
+// PlannerNodelet: the ROS interface of DubinsPlanner. All algorithms live in the core.
+//
+// Subscribes  map (nav_msgs/OccupancyGrid), move_base_simple/goal (geometry_msgs/PoseStamped),
+//             controller/status (explorer_msgs/ControllerStatus), tf map_frame -> base_frame
+// Publishes   ~path (nav_msgs/Path, latched; the controller's input), ~tree (MarkerArray),
+//             ~stats (explorer_msgs/PlannerStats)
+// Services    ~plan (explorer_msgs/PlanPath): a query only, nothing is driven
+// Action      move_base (move_base_msgs/MoveBaseAction): plan, publish ~path, replan when the map
+//             blocks the path, succeed on the controller's REACHED, abort with a typed text otherwise
+#include <actionlib/server/simple_action_server.h>
+#include <explorer_msgs/ControllerStatus.h>
+#include <explorer_msgs/PlanPath.h>
+#include <explorer_msgs/PlannerStats.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explorer_planner/dubins_planner.h"
+#include "explorer_ros/conversions.h"
+#include "explorer_ros/tf_pose.h"
+
+namespace explorer_planner
+{
+namespace
+{
+constexpr char kMapTopic[] = "map";
+constexpr char kSimpleGoalTopic[] = "move_base_simple/goal";
+constexpr char kControllerStatusTopic[] = "controller/status";
+constexpr char kActionName[] = "move_base";
+constexpr int kQueue = 1;
+constexpr double kThrottle = 5.0;  // [s] between repeated warnings
+}  // namespace
+
+/// Nodelet-only settings (the planner's own are PlannerParams).
+struct NodeParams
+{
+  std::string map_frame{"map"};
+  std::string base_frame{"base_footprint"};
+  bool use_goal_heading{true};   ///< for move_base goals (RViz's 2D Nav Goal gives a heading)
+  int max_replan_failures{3};    ///< consecutive failed replans before the goal is aborted
+  bool publish_tree{true};
+  double tf_timeout{0.1};        ///< [s] for the robot pose lookup
+
+  bool validate(std::string* why) const
+  {
+    if (map_frame.empty() || base_frame.empty())
+      return (*why = "map_frame and base_frame must not be empty"), false;
+    if (max_replan_failures < 0)
+      return (*why = "max_replan_failures = " + std::to_string(max_replan_failures) + ": must be >= 0"), false;
+    if (!(tf_timeout >= 0.0 && tf_timeout <= 5.0))
+      return (*why = "tf_timeout = " + std::to_string(tf_timeout) + ": must be in [0, 5] s"), false;
+    return true;
+  }
+};
+
+class PlannerNodelet : public nodelet::Nodelet
+{
+public:
+  ~PlannerNodelet() override
+  {
+    if (action_)
+      action_->shutdown();
+  }
+
+private:
+  using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    PlannerParams params;
+    auto get = [&](const char* name, auto& value) { return pnh.getParam(name, value); };
+    readParams(params, get);
+    pnh.param("map_frame", node_.map_frame, node_.map_frame);
+    pnh.param("base_frame", node_.base_frame, node_.base_frame);
+    pnh.param("use_goal_heading", node_.use_goal_heading, node_.use_goal_heading);
+    pnh.param("max_replan_failures", node_.max_replan_failures, node_.max_replan_failures);
+    pnh.param("publish_tree", node_.publish_tree, node_.publish_tree);
+    pnh.param("tf_timeout", node_.tf_timeout, node_.tf_timeout);
+    std::string why;
+    if (!params.validate(&why) || !node_.validate(&why))
+    {
+      NODELET_FATAL("planner: refusing parameters: %s", why.c_str());
+      throw std::invalid_argument("planner: " + why);
+    }
+    setOmplLogSink([this](int level, const std::string& text) {
+      if (level >= 3)
+        NODELET_ERROR("planner: ompl: %s", text.c_str());
+      else if (level == 2)
+        NODELET_WARN("planner: ompl: %s", text.c_str());
+      else
+        NODELET_DEBUG("planner: ompl: %s", text.c_str());
+    });
+    planner_ = std::make_unique<DubinsPlanner>(params);
+    tf_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
+
+    path_pub_ = pnh.advertise<nav_msgs::Path>("path", kQueue, true);
+    tree_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("tree", kQueue, true);
+    stats_pub_ = pnh.advertise<explorer_msgs::PlannerStats>("stats", 10);
+    map_sub_ = nh.subscribe(kMapTopic, kQueue, &PlannerNodelet::onMap, this);
+    simple_goal_sub_ = nh.subscribe(kSimpleGoalTopic, kQueue, &PlannerNodelet::onSimpleGoal, this);
+    status_sub_ = nh.subscribe(kControllerStatusTopic, 10, &PlannerNodelet::onControllerStatus, this);
+    plan_srv_ = pnh.advertiseService("plan", &PlannerNodelet::onPlanService, this);
+    // Goal callback, no execute thread: every callback of this nodelet runs on its single-threaded
+    // queue, so the state below needs no lock.
+    action_ = std::make_unique<ActionServer>(nh, kActionName, false);
+    action_->registerGoalCallback([this] { onActionGoal(); });
+    action_->registerPreemptCallback([this] { onActionPreempt(); });
+    action_->start();
+    NODELET_INFO("planner: ready (turning_radius %.2f m, clearance %.3f m, %d iterations / %.2f s, frames %s -> %s)",
+                 params.turning_radius, params.clearance(), params.max_iterations, params.time_budget,
+                 node_.map_frame.c_str(), node_.base_frame.c_str());
+  }
+
+  // ---- inputs ----------------------------------------------------------------------------------
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+  {
+    explorer_core::OccupancyGrid grid;
+    std::string error;
+    if (!explorer_ros::fromRos(*msg, grid, error))
+    {
+      NODELET_WARN_THROTTLE(kThrottle, "planner: dropping map: %s", error.c_str());
+      return;
+    }
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != node_.map_frame)
+    {
+      NODELET_WARN_THROTTLE(kThrottle, "planner: dropping map in frame '%s' (map_frame is '%s')",
+                            msg->header.frame_id.c_str(), node_.map_frame.c_str());
+      return;
+    }
+    planner_->setMap(grid);
+    if (!active_)
+      return;
+    // Continuous validity checking: replan only when the new map blocks what is left of the path.
+    explorer_core::Pose2D robot;
+    if (!robotPose(robot))
+      return;
+    if (path_.empty())
+    {
+      replan(robot);  // stopped after a failed replan: try again on the new map
+      return;
+    }
+    progress_ = nearestIndex(robot);
+    const int blocked = planner_->firstBlockedIndex(path_, robot, progress_);
+    if (blocked < 0)
+      return;
+    NODELET_INFO("planner: the map blocks the path at pose %d of %zu (%.2f, %.2f); replanning", blocked, path_.size(),
+                 path_[static_cast<std::size_t>(blocked)].x, path_[static_cast<std::size_t>(blocked)].y);
+    replan(robot);
+  }
+
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
+  {
+    explorer_core::Pose2D goal;
+    std::string error;
+    if (!goalInMap(*msg, goal, error))
+    {
+      NODELET_WARN("planner: ignoring move_base_simple/goal: %s", error.c_str());
+      return;
+    }
+    if (action_->isActive())
+      finish(Outcome::kAborted, "preempted by a goal on move_base_simple/goal");
+    startNavigation(goal, false);
+  }
+
+  void onActionGoal()
+  {
+    const auto goal_msg = action_->acceptNewGoal();
+    if (action_->isPreemptRequested())
+    {
+      finish(Outcome::kPreempted, "preempted");
+      return;
+    }
+    explorer_core::Pose2D goal;
+    std::string error;
+    if (!goalInMap(goal_msg->target_pose, goal, error))
+    {
+      finish(Outcome::kAborted, toString(PlanStatus::kGoalInvalid) + std::string(": ") + error);
+      return;
+    }
+    startNavigation(goal, true);
+  }
+
+  void onActionPreempt()
+  {
+    if (action_->isActive())
+      finish(Outcome::kPreempted, "preempted");
+  }
+
+  void onControllerStatus(const explorer_msgs::ControllerStatus::ConstPtr& msg)
+  {
+    if (!active_)
+      return;
+    // A status about an older path (stamped before ours was published) says nothing about this goal.
+    if (!msg->header.stamp.isZero() && msg->header.stamp < path_stamp_)
+      return;
+    if (action_->isActive())
+    {
+      move_base_msgs::MoveBaseFeedback feedback;
+      explorer_core::Pose2D robot;
+      if (robotPose(robot))
+      {
+        feedback.base_position.header.frame_id = node_.map_frame;
+        feedback.base_position.header.stamp = ros::Time::now();
+        feedback.base_position.pose = explorer_ros::toRos(robot);
+        action_->publishFeedback(feedback);
+      }
+    }
+    switch (msg->state)
+    {
+      case explorer_msgs::ControllerStatus::REACHED:
+        finish(Outcome::kSucceeded, "goal reached");
+        break;
+      case explorer_msgs::ControllerStatus::BLOCKED:
+        finish(Outcome::kAborted, "CONTROLLER_BLOCKED: " + msg->message);
+        break;
+      case explorer_msgs::ControllerStatus::FAILED:
+        finish(Outcome::kAborted, "CONTROLLER_FAILED: " + msg->message);
+        break;
+      default:
+        break;
+    }
+  }
+
+  bool onPlanService(explorer_msgs::PlanPath::Request& req, explorer_msgs::PlanPath::Response& res)
+  {
+    PlanRequest request;
+    request.use_goal_heading = req.use_goal_heading;
+    request.time_budget = req.time_budget;
+    std::string error;
+    if (!std::isfinite(req.time_budget) || req.time_budget < 0.0)
+    {
+      res.status = explorer_msgs::PlanPath::Request::INVALID_REQUEST;
+      res.message = "planner: time_budget = " + std::to_string(req.time_budget) + ": must be >= 0 (0 = default)";
+      return true;
+    }
+    if (req.start.header.frame_id.empty())
+    {
+      if (!robotPose(request.start, &error))
+      {
+        res.status = explorer_msgs::PlanPath::Request::START_INVALID;
+        res.message = "planner: no start given and no robot pose: " + error;
+        return true;
+      }
+    }
+    else if (!goalInMap(req.start, request.start, error))
+    {
+      res.status = explorer_msgs::PlanPath::Request::START_INVALID;
+      res.message = "planner: start: " + error;
+      return true;
+    }
+    if (!goalInMap(req.goal, request.goal, error))
+    {
+      res.status = explorer_msgs::PlanPath::Request::GOAL_INVALID;
+      res.message = "planner: goal: " + error;
+      return true;
+    }
+    const PlanResult result = planner_->plan(request);
+    res.status = static_cast<uint8_t>(result.status);
+    res.message = result.message;
+    res.path = explorer_ros::toRos(result.path, node_.map_frame, ros::Time::now());
+    res.stats = toMsg(result);
+    publishDiagnostics(result);
+    if (result.status != PlanStatus::kSuccess)
+      NODELET_INFO("planner: ~plan: %s: %s", toString(result.status), result.message.c_str());
+    return true;
+  }
+
+  // ---- navigation ------------------------------------------------------------------------------
+  enum class Outcome
+  {
+    kSucceeded,
+    kAborted,
+    kPreempted
+  };
+
+  void startNavigation(const explorer_core::Pose2D& goal, bool from_action)
+  {
+    goal_ = goal;
+    active_ = true;
+    replan_failures_ = 0;
+    explorer_core::Pose2D robot;
+    std::string error;
+    if (!robotPose(robot, &error))
+    {
+      finish(Outcome::kAborted, std::string(toString(PlanStatus::kStartInvalid)) + ": no robot pose: " + error);
+      return;
+    }
+    NODELET_INFO("planner: new %s goal (%.2f, %.2f, %.2f)", from_action ? "move_base" : "move_base_simple", goal.x,
+                 goal.y, goal.yaw);
+    const PlanResult r = planFrom(robot);
+    if (r.status != PlanStatus::kSuccess)
+      finish(Outcome::kAborted, std::string(toString(r.status)) + ": " + r.message);
+  }
+
+  /// Plans from `robot` to the current goal and publishes the path when it reaches the goal.
+  PlanResult planFrom(const explorer_core::Pose2D& robot)
+  {
+    PlanRequest req;
+    req.start = robot;
+    req.goal = goal_;
+    req.use_goal_heading = node_.use_goal_heading;
+    const PlanResult r = planner_->plan(req);
+    publishDiagnostics(r);
+    if (r.status == PlanStatus::kSuccess)
+    {
+      path_ = r.path;
+      progress_ = 0;
+      path_stamp_ = ros::Time::now();
+      path_pub_.publish(explorer_ros::toRos(path_, node_.map_frame, path_stamp_));
+    }
+    return r;
+  }
+
+  void replan(const explorer_core::Pose2D& robot)
+  {
+    const PlanResult r = planFrom(robot);
+    if (r.status == PlanStatus::kSuccess)
+    {
+      replan_failures_ = 0;
+      return;
+    }
+    ++replan_failures_;
+    NODELET_WARN("planner: replan %d of %d failed: %s: %s", replan_failures_, node_.max_replan_failures + 1,
+                 toString(r.status), r.message.c_str());
+    if (replan_failures_ > node_.max_replan_failures)
+      finish(Outcome::kAborted, std::string(toString(r.status)) + ": " + r.message);
+    else
+      publishEmptyPath();  // stop in front of the obstacle until a map update lets us replan
+  }
+
+  void finish(Outcome outcome, const std::string& text)
+  {
+    const bool was_active = active_;
+    active_ = false;
+    if (outcome != Outcome::kSucceeded && was_active)
+      publishEmptyPath();
+    if (action_->isActive())
+    {
+      move_base_msgs::MoveBaseResult result;
+      if (outcome == Outcome::kSucceeded)
+        action_->setSucceeded(result, text);
+      else if (outcome == Outcome::kPreempted)
+        action_->setPreempted(result, text);
+      else
+        action_->setAborted(result, text);
+    }
+    if (outcome == Outcome::kAborted)
+      NODELET_WARN("planner: goal aborted: %s", text.c_str());
+    else
+      NODELET_INFO("planner: goal %s: %s", outcome == Outcome::kSucceeded ? "succeeded" : "preempted", text.c_str());
+  }
+
+  void publishEmptyPath()
+  {
+    path_.clear();
+    path_stamp_ = ros::Time::now();
+    path_pub_.publish(explorer_ros::toRos(path_, node_.map_frame, path_stamp_));
+  }
+
+  // ---- helpers ---------------------------------------------------------------------------------
+  bool robotPose(explorer_core::Pose2D& pose, std::string* why = nullptr)
+  {
+    std::string error;
+    if (explorer_ros::lookupPose2D(*tf_, node_.map_frame, node_.base_frame, ros::Time(0), pose, error,
+                                   ros::Duration(node_.tf_timeout)))
+      return true;
+    NODELET_WARN_THROTTLE(kThrottle, "planner: %s", error.c_str());
+    if (why)
+      *why = error;
+    return false;
+  }
+
+  /// A pose in map_frame (transformed through tf when stamped in another frame); false when not finite.
+  bool goalInMap(const geometry_msgs::PoseStamped& msg, explorer_core::Pose2D& out, std::string& error)
+  {
+    explorer_core::Pose2D p = explorer_ros::fromRos(msg.pose);
+    if (!explorer_core::isFinite(p))
+    {
+      error = "pose (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", yaw " + std::to_string(p.yaw) +
+              ") is not finite (or its quaternion is zero)";
+      return false;
+    }
+    if (!msg.header.frame_id.empty() && msg.header.frame_id != node_.map_frame)
+    {
+      explorer_core::Pose2D frame;
+      if (!explorer_ros::lookupPose2D(*tf_, node_.map_frame, msg.header.frame_id, ros::Time(0), frame, error,
+                                      ros::Duration(node_.tf_timeout)))
+        return false;
+      const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
+      p = explorer_core::Pose2D{frame.x + c * p.x - s * p.y, frame.y + s * p.x + c * p.y,
+                                explorer_core::normalizeAngle(frame.yaw + p.yaw)};
+    }
+    out = p;
+    return true;
+  }
+
+  /// Index of the path pose nearest to the robot, searched from the last progress onwards.
+  std::size_t nearestIndex(const explorer_core::Pose2D& robot) const
+  {
+    std::size_t best = progress_;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = progress_; i < path_.size(); ++i)
+    {
+      const double d = std::hypot(path_[i].x - robot.x, path_[i].y - robot.y);
+      if (d < best_d)
+        best_d = d, best = i;
+    }
+    return best;
+  }
+
+  explorer_msgs::PlannerStats toMsg(const PlanResult& r) const
+  {
+    explorer_msgs::PlannerStats s;
+    s.header.stamp = ros::Time::now();
+    s.header.frame_id = node_.map_frame;
+    s.status = static_cast<uint8_t>(r.status);
+    s.iterations = r.stats.iterations;
+    s.tree_nodes = r.stats.tree_nodes;
+    s.planning_time = r.stats.planning_time;
+    s.first_solution_time = r.stats.first_solution_time;
+    s.cost = r.stats.cost;
+    s.final_length = r.stats.final_length;
+    s.lower_bound = r.stats.lower_bound;
+    return s;
+  }
+
+  void publishDiagnostics(const PlanResult& r)
+  {
+    stats_pub_.publish(toMsg(r));
+    if (!node_.publish_tree || tree_pub_.getNumSubscribers() == 0)
+      return;
+    visualization_msgs::MarkerArray markers;
+    visualization_msgs::Marker tree;
+    tree.header.frame_id = node_.map_frame;
+    tree.header.stamp = ros::Time::now();
+    tree.ns = "rrt_tree";
+    tree.id = 0;
+    tree.type = visualization_msgs::Marker::LINE_LIST;
+    tree.action = visualization_msgs::Marker::ADD;
+    tree.pose.orientation.w = 1.0;
+    tree.scale.x = 0.01;
+    tree.color.r = 0.3f;
+    tree.color.g = 0.6f;
+    tree.color.b = 1.0f;
+    tree.color.a = 0.6f;
+    const double r_turn = planner_->params().turning_radius;
+    for (const auto& edge : r.tree)
+    {
+      // Edges are Dubins curves: drawn as a few chords.
+      std::vector<explorer_core::Pose2D> pts = sampleDubins(edge.first, edge.second, r_turn, 0.1);
+      pts.push_back(edge.second);
+      for (std::size_t i = 1; i < pts.size(); ++i)
+      {
+        geometry_msgs::Point a, b;
+        a.x = pts[i - 1].x;
+        a.y = pts[i - 1].y;
+        b.x = pts[i].x;
+        b.y = pts[i].y;
+        tree.points.push_back(a);
+        tree.points.push_back(b);
+      }
+    }
+    if (tree.points.empty())
+      tree.action = visualization_msgs::Marker::DELETE;
+    markers.markers.push_back(tree);
+    tree_pub_.publish(markers);
+  }
+
+  NodeParams node_;
+  std::unique_ptr<DubinsPlanner> planner_;
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ActionServer> action_;
+  ros::Publisher path_pub_, tree_pub_, stats_pub_;
+  ros::Subscriber map_sub_, simple_goal_sub_, status_sub_;
+  ros::ServiceServer plan_srv_;
+
+  // Navigation state (touched only by this nodelet's callbacks, which run one at a time).
+  bool active_{false};
+  explorer_core::Pose2D goal_;
+  std::vector<explorer_core::Pose2D> path_;
+  std::size_t progress_{0};
+  ros::Time path_stamp_;
+  int replan_failures_{0};
+};
+
+}  // namespace explorer_planner
+
+PLUGINLIB_EXPORT_CLASS(explorer_planner::PlannerNodelet, nodelet::Nodelet)

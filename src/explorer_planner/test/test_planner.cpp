@@ -1,0 +1,394 @@
+// Tests of DubinsPlanner on small synthetic maps. Statistical assertions over seeded runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "explorer_planner/dubins_planner.h"
+
+using explorer_core::GridGeometry;
+using explorer_core::OccupancyGrid;
+using explorer_core::Pose2D;
+using namespace explorer_planner;
+
+namespace
+{
+OccupancyGrid emptyGrid(double w, double h, double res = 0.05, int8_t fill = explorer_core::kFree)
+{
+  GridGeometry g;
+  g.width = static_cast<int>(std::lround(w / res));
+  g.height = static_cast<int>(std::lround(h / res));
+  g.resolution = res;
+  return OccupancyGrid(g, fill);
+}
+
+/// Marks the world rectangle [x0, x1] x [y0, y1] with `value`.
+void fillRect(OccupancyGrid& grid, double x0, double y0, double x1, double y1, int8_t value = explorer_core::kOccupied)
+{
+  const auto& g = grid.geometry;
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+    {
+      const double x = g.cellCenterX(cx);
+      const double y = g.cellCenterY(cy);
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
+        grid.at(cx, cy) = value;
+    }
+}
+
+/// A border wall around the map.
+void addBorder(OccupancyGrid& grid)
+{
+  const auto& g = grid.geometry;
+  const double W = g.width * g.resolution;
+  const double H = g.height * g.resolution;
+  fillRect(grid, 0, 0, W, 0.05);
+  fillRect(grid, 0, H - 0.05, W, H);
+  fillRect(grid, 0, 0, 0.05, H);
+  fillRect(grid, W - 0.05, 0, W, H);
+}
+
+PlannerParams testParams(int seed)
+{
+  PlannerParams p;
+  p.seed = seed;
+  p.max_iterations = 1500;
+  p.time_budget = 30.0;  // iterations terminate; the time budget only guards against hangs
+  return p;
+}
+
+double polylineLength(const std::vector<Pose2D>& path)
+{
+  double l = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    l += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return l;
+}
+
+/// Every pose valid, consecutive poses no more than the spacing apart, headings forward-feasible
+/// (the displacement points along the heading) and the heading change per step within 1/r.
+void expectDrivable(const DubinsPlanner& planner, const PlanResult& r, int seed)
+{
+  const PlannerParams& p = planner.params();
+  ASSERT_GE(r.path.size(), 2u) << "seed " << seed;
+  const int blocked = planner.firstBlockedIndex(r.path, r.path.front());
+  EXPECT_EQ(blocked, -1) << "seed " << seed;
+  if (blocked >= 0)
+    ADD_FAILURE() << "blocked pose " << r.path[blocked].x << " " << r.path[blocked].y << " of " << r.path.size();
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+  {
+    const Pose2D& a = r.path[i - 1];
+    const Pose2D& b = r.path[i];
+    const double chord = std::hypot(b.x - a.x, b.y - a.y);
+    EXPECT_LE(chord, p.path_spacing + 1e-6) << "seed " << seed << " pose " << i;
+    if (chord < 1e-9)
+      continue;
+    // Arc of radius >= r through a and b: heading change at most 2 asin(chord / 2r).
+    const double max_turn = 2.0 * std::asin(std::min(1.0, chord / (2.0 * p.turning_radius))) + 1e-6;
+    EXPECT_LE(std::abs(explorer_core::normalizeAngle(b.yaw - a.yaw)), max_turn) << "seed " << seed << " pose " << i;
+    const double along = (b.x - a.x) * std::cos(a.yaw) + (b.y - a.y) * std::sin(a.yaw);
+    EXPECT_GT(along, 0.0) << "seed " << seed << " pose " << i << ": edge driven backwards";
+  }
+}
+}  // namespace
+
+TEST(DubinsMath, StraightAndTurn)
+{
+  EXPECT_NEAR(dubinsDistance({0, 0, 0}, {2, 0, 0}, 0.2), 2.0, 1e-9);
+  // A U-turn to the parallel lane 2r to the left: a half circle, pi r.
+  EXPECT_NEAR(dubinsDistance({0, 0, 0}, {0, 0.4, M_PI}, 0.2), M_PI * 0.2, 1e-9);
+  // Forward only: reaching a point straight behind needs a loop, longer than the straight line.
+  EXPECT_GT(dubinsDistance({0, 0, 0}, {-1, 0, 0}, 0.2), 2.0);
+  // The asymmetry the planner keeps on purpose.
+  EXPECT_GT(std::abs(dubinsDistance({0, 0, 0}, {1, 0.3, 1.0}, 0.2) - dubinsDistance({1, 0.3, 1.0}, {0, 0, 0}, 0.2)), 0.1);
+  EXPECT_NEAR(dubinsDistanceToPoint({0, 0, 0}, 2.0, 0.0, 0.2), 2.0, 1e-6);
+}
+
+TEST(DubinsMath, EveryCurveArrivesAndIsNoShorterThanTheChord)
+{
+  // Random pose pairs, including near-degenerate ones (close, aligned, opposite headings).
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 2000; ++i)
+  {
+    const double scale = i % 4 == 0 ? 0.01 : 2.0;
+    const Pose2D a{scale * u(rng), scale * u(rng), M_PI * u(rng)};
+    Pose2D b{scale * u(rng), scale * u(rng), M_PI * u(rng)};
+    if (i % 7 == 0)
+      b.yaw = a.yaw;
+    if (i % 11 == 0)
+      b.yaw = a.yaw + M_PI;
+    const double len = dubinsDistance(a, b, 0.2);
+    ASSERT_TRUE(std::isfinite(len)) << "pair " << i;
+    EXPECT_GE(len, std::hypot(b.x - a.x, b.y - a.y) - 1e-9) << "pair " << i;
+    EXPECT_LE(len, std::hypot(b.x - a.x, b.y - a.y) + 4.0 * M_PI * 0.2 + 1e-9) << "pair " << i;
+    const auto poses = sampleDubins(a, b, 0.2, 0.01);
+    if (poses.empty())
+      continue;
+    const Pose2D& last = poses.back();
+    EXPECT_LE(std::hypot(b.x - last.x, b.y - last.y), 0.01 + 1e-6) << "pair " << i;
+    EXPECT_LE(std::abs(explorer_core::normalizeAngle(b.yaw - last.yaw)), 0.01 / 0.2 + 1e-6) << "pair " << i;
+  }
+}
+
+TEST(DubinsPlanner, FreeSpaceMatchesAnalyticDubinsDistance)
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  for (int seed = 1; seed <= 10; ++seed)
+  {
+    DubinsPlanner planner(testParams(seed));
+    planner.setMap(grid);
+    PlanRequest req;
+    req.start = {1.0, 1.0, 0.3 * seed};
+    req.goal = {6.5, 4.5, -0.5 * seed};
+    const PlanResult r = planner.plan(req);
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << "seed " << seed << ": " << r.message;
+    const double analytic = dubinsDistance(req.start, req.goal, 0.2);
+    EXPECT_NEAR(r.stats.final_length, analytic, 0.01 * analytic) << "seed " << seed;
+    EXPECT_NEAR(polylineLength(r.path), analytic, 0.01 * analytic) << "seed " << seed;
+    EXPECT_NEAR(r.path.back().x, req.goal.x, 1e-6);
+    EXPECT_NEAR(r.path.back().y, req.goal.y, 1e-6);
+    EXPECT_NEAR(std::abs(explorer_core::normalizeAngle(r.path.back().yaw - req.goal.yaw)), 0.0, 1e-6);
+    EXPECT_NEAR(r.stats.lower_bound, analytic, 1e-9);
+    expectDrivable(planner, r, seed);
+  }
+}
+
+TEST(DubinsPlanner, GoalBehindWallIsReachedAroundIt)
+{
+  // 8 x 6 m room; a wall from y = 0 to 4.5 m at x = 4 m, the gap above it.
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  int successes = 0;
+  const int runs = 10;
+  for (int seed = 1; seed <= runs; ++seed)
+  {
+    DubinsPlanner planner(testParams(seed));
+    planner.setMap(grid);
+    PlanRequest req;
+    req.start = {2.0, 1.0, 0.0};
+    req.goal = {6.0, 1.0, 0.0};
+    req.use_goal_heading = false;
+    const PlanResult r = planner.plan(req);
+    if (r.status != PlanStatus::kSuccess)
+      continue;
+    ++successes;
+    expectDrivable(planner, r, seed);
+    EXPECT_NEAR(std::hypot(r.path.back().x - 6.0, r.path.back().y - 1.0), 0.0, planner.params().goal_tolerance);
+    double max_y = 0.0;
+    for (const auto& p : r.path)
+      max_y = std::max(max_y, p.y);
+    EXPECT_GT(max_y, 4.5 + planner.params().clearance() - 0.05) << "seed " << seed << ": did not go around the wall";
+    // Much longer than the blocked straight line, as it must be.
+    EXPECT_GT(r.stats.final_length, 8.0) << "seed " << seed;
+  }
+  EXPECT_GE(successes, 9) << successes << " of " << runs << " seeds";
+}
+
+namespace
+{
+/// The paper's Fig. 8 situation, a sharp turn: two 0.5 m corridors side by side, separated by a
+/// 0.1 m wall, joined at their right end. Turning back needs a lateral extent of at least 2r for any
+/// forward curve; the robot centre has 1.1 - 2 * 0.177 = 0.746 m, so r = 0.2 m fits and r = 0.4 m
+/// cannot, whatever the planner does.
+OccupancyGrid hairpinMap()
+{
+  OccupancyGrid grid = emptyGrid(4, 1.5, 0.05, explorer_core::kOccupied);
+  fillRect(grid, 0.2, 0.2, 3.6, 1.3, explorer_core::kFree);
+  fillRect(grid, 0.2, 0.7, 3.0, 0.8, explorer_core::kOccupied);
+  return grid;
+}
+}  // namespace
+
+TEST(DubinsPlanner, SharpTurnPassesWithSmallRadiusAndFailsCleanlyWithLarge)
+{
+  const OccupancyGrid grid = hairpinMap();
+  PlanRequest req;
+  req.start = {0.6, 0.45, 0.0};
+  req.goal = {0.6, 1.05, M_PI};
+  int small_ok = 0;
+  const int runs = 10;
+  for (int seed = 1; seed <= runs; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.safety_margin = 0.0;
+    p.turning_radius = 0.2;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    const PlanResult r = planner.plan(req);
+    if (r.status == PlanStatus::kSuccess)
+    {
+      ++small_ok;
+      expectDrivable(planner, r, seed);
+      double max_x = 0.0;
+      for (const auto& q : r.path)
+        max_x = std::max(max_x, q.x);
+      EXPECT_GT(max_x, 3.0) << "seed " << seed;  // around the end of the middle wall
+    }
+  }
+  EXPECT_GE(small_ok, 9) << small_ok << " of " << runs;
+
+  for (int seed = 1; seed <= 3; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.safety_margin = 0.0;
+    p.turning_radius = 0.4;
+    p.max_iterations = 800;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    const PlanResult r = planner.plan(req);
+    EXPECT_EQ(r.status, PlanStatus::kNoSolution) << "seed " << seed << ": " << r.message;
+    EXPECT_FALSE(r.message.empty());
+    // The best partial path is returned, valid, and does not claim the goal.
+    if (!r.path.empty())
+    {
+      EXPECT_TRUE(r.partial);
+      EXPECT_EQ(planner.firstBlockedIndex(r.path, r.path.front()), -1);
+      EXPECT_GT(std::hypot(r.path.back().x - req.goal.x, r.path.back().y - req.goal.y), p.goal_tolerance);
+    }
+  }
+}
+
+TEST(DubinsPlanner, FirstBlockedIndex)
+{
+  OccupancyGrid grid = emptyGrid(6, 4);
+  DubinsPlanner planner(testParams(1));
+  planner.setMap(grid);
+  std::vector<Pose2D> path;
+  for (int i = 0; i <= 100; ++i)
+    path.push_back({0.5 + 0.05 * i, 2.0, 0.0});  // x from 0.5 to 5.5
+  EXPECT_EQ(planner.firstBlockedIndex(path, path.front()), -1);
+  // An obstacle appears at x = 3.0: blocked from the first pose within the clearance of it.
+  fillRect(grid, 2.95, 1.9, 3.05, 2.1);
+  planner.setMap(grid);
+  const double clearance = planner.params().clearance();
+  int expected = -1;
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    const auto& g = grid.geometry;
+    const auto c = g.worldToCell(path[i].x, path[i].y);
+    // Obstacle cell centres at x = 2.975 and 3.025; the clearance is measured between cell centres.
+    const double d = std::min(std::abs(g.cellCenterX(c.x) - 2.975), std::abs(g.cellCenterX(c.x) - 3.025));
+    if (d <= clearance + 1e-6)
+    {
+      expected = static_cast<int>(i);
+      break;
+    }
+  }
+  ASSERT_GT(expected, 0);
+  EXPECT_EQ(planner.firstBlockedIndex(path, path.front()), expected);
+  EXPECT_EQ(planner.firstBlockedIndex(path, path.front(), 80), -1);  // the part after the obstacle is clear
+  // Sparse poses: a blocked point between two valid poses is caught too (index of the pose after it).
+  const std::vector<Pose2D> sparse{{1.0, 2.0, 0.0}, {5.0, 2.0, 0.0}};
+  EXPECT_EQ(planner.firstBlockedIndex(sparse, sparse.front()), 1);
+}
+
+TEST(DubinsPlanner, BadInputsAreTyped)
+{
+  OccupancyGrid grid = emptyGrid(6, 4);
+  addBorder(grid);
+  fillRect(grid, 2.0, 1.0, 3.0, 3.0);
+  fillRect(grid, 4.5, 0.5, 5.5, 1.5, explorer_core::kUnknown);
+  DubinsPlanner planner(testParams(3));
+  PlanRequest req;
+  req.start = {1.0, 2.0, 0.0};
+  req.goal = {4.0, 3.5, 0.0};
+  EXPECT_EQ(planner.plan(req).status, PlanStatus::kNoMap);
+  planner.setMap(grid);
+
+  auto statusOf = [&](Pose2D start, Pose2D goal, double budget = 0.0) {
+    PlanRequest r = req;
+    r.start = start;
+    r.goal = goal;
+    r.time_budget = budget;
+    const PlanResult res = planner.plan(r);
+    EXPECT_FALSE(res.message.empty());
+    return res.status;
+  };
+  EXPECT_EQ(statusOf({-1.0, 2.0, 0.0}, req.goal), PlanStatus::kStartInvalid);           // outside
+  EXPECT_EQ(statusOf({2.5, 2.0, 0.0}, req.goal), PlanStatus::kStartInvalid);            // in the obstacle
+  EXPECT_EQ(statusOf({NAN, 2.0, 0.0}, req.goal), PlanStatus::kStartInvalid);            // NaN
+  EXPECT_EQ(statusOf(req.start, {2.5, 2.0, 0.0}), PlanStatus::kGoalInvalid);            // in the obstacle
+  EXPECT_EQ(statusOf(req.start, {1.9, 2.0, 0.0}), PlanStatus::kGoalInvalid);            // inside the inflation
+  EXPECT_EQ(statusOf(req.start, {10.0, 2.0, 0.0}), PlanStatus::kGoalInvalid);           // outside
+  EXPECT_EQ(statusOf(req.start, {4.0, 3.5, INFINITY}), PlanStatus::kGoalInvalid);       // inf
+  EXPECT_EQ(statusOf(req.start, req.goal, NAN), PlanStatus::kInvalidRequest);
+  // A start inside the inflated zone (not on an obstacle) is accepted: the robot must be able to leave.
+  EXPECT_EQ(statusOf({1.9, 2.0, M_PI}, {1.0, 3.5, 0.0}), PlanStatus::kSuccess);
+  // Unknown: free by default, refused when forbidden.
+  EXPECT_EQ(statusOf(req.start, {5.0, 1.0, 0.0}), PlanStatus::kSuccess);
+  PlannerParams p = testParams(3);
+  p.unknown_policy = "forbidden";
+  DubinsPlanner strict(p);
+  strict.setMap(grid);
+  PlanRequest r = req;
+  r.goal = {5.0, 1.0, 0.0};
+  EXPECT_EQ(strict.plan(r).status, PlanStatus::kGoalInvalid);
+  r.start = {5.0, 1.0, 0.0};
+  r.goal = req.goal;
+  EXPECT_EQ(strict.plan(r).status, PlanStatus::kStartInvalid);
+  // near_start: unknown around the start is allowed.
+  p.unknown_policy = "near_start";
+  DubinsPlanner lenient(p);
+  lenient.setMap(grid);
+  EXPECT_EQ(lenient.plan(r).status, PlanStatus::kSuccess);
+}
+
+TEST(DubinsPlanner, TimeBudgetHoldsAndSeedsReproduce)
+{
+  // The budget: a huge iteration count must stop on time (checked loosely; tests never assert
+  // wall-clock figures, but a budget that is ignored would run for minutes here).
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  PlannerParams p = testParams(5);
+  p.early_stop_ratio = 0.0;
+  DubinsPlanner planner(p);
+  planner.setMap(grid);
+  PlanRequest req;
+  req.start = {2.0, 1.0, 0.0};
+  req.goal = {6.0, 1.0, 0.0};
+  req.max_iterations = 100000000;
+  req.time_budget = 0.3;
+  const PlanResult r = planner.plan(req);
+  EXPECT_LT(r.stats.planning_time, 3.0);
+  EXPECT_LT(r.stats.iterations, 100000000u);
+  // Same seed, same iterations: the same path.
+  PlanRequest q = req;
+  q.max_iterations = 600;
+  q.time_budget = 30.0;
+  const PlanResult a = planner.plan(q);
+  const PlanResult b = planner.plan(q);
+  ASSERT_EQ(a.status, PlanStatus::kSuccess) << a.message;
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_DOUBLE_EQ(a.stats.cost, b.stats.cost);
+  EXPECT_DOUBLE_EQ(a.stats.final_length, b.stats.final_length);
+  // Post-processing never lengthens the tree's path.
+  EXPECT_LE(a.stats.final_length, a.stats.cost + 1e-6);
+  EXPECT_GE(a.stats.final_length, a.stats.lower_bound - 1e-6);
+}
+
+TEST(DubinsPlanner, EarlyStopNearLowerBound)
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  PlannerParams p = testParams(2);
+  p.early_stop_ratio = 0.05;
+  p.max_iterations = 100000;
+  DubinsPlanner planner(p);
+  planner.setMap(grid);
+  PlanRequest req;
+  req.start = {1.0, 1.0, 0.0};
+  req.goal = {6.0, 4.0, 0.0};
+  const PlanResult r = planner.plan(req);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess);
+  EXPECT_LT(r.stats.iterations, 100000u);
+  EXPECT_LE(r.stats.final_length, 1.05 * r.stats.lower_bound + 1e-9);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -9,11 +9,31 @@
 #include <sstream>
 #include <stdexcept>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "explorer_core/bit_rows.h"
 #include "explorer_core/ray_casting.h"
 
 namespace explorer_frontiers
 {
+namespace detail
+{
+void* allocateHuge(std::size_t bytes)
+{
+  constexpr std::size_t kHuge = 2u << 20;
+  const std::size_t size = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, std::max(size, kHuge));
+  if (!p)
+    throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, size, MADV_HUGEPAGE);  // a hint; failure only costs speed
+#endif
+  return p;
+}
+}  // namespace detail
+
 using explorer_core::Cell;
 using explorer_core::GridGeometry;
 using explorer_core::OccupancyGrid;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,33 @@
 
 namespace explorer_frontiers
 {
+namespace detail
+{
+/// Allocator for the large per-cell arrays: 2 MB aligned and, on Linux, advised to use
+/// transparent huge pages, since the wavefront touches rows a grid-width apart and would otherwise
+/// miss the TLB on most steps.
+template <class T>
+struct HugePageAllocator
+{
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n);
+  void deallocate(T* p, std::size_t) { std::free(p); }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const { return false; }
+};
+void* allocateHuge(std::size_t bytes);
+template <class T>
+T* HugePageAllocator<T>::allocate(std::size_t n)
+{
+  return static_cast<T*>(allocateHuge(n * sizeof(T)));
+}
+}  // namespace detail
+
 /**
  * One frontier cluster and the goal from which to explore it. Cells are grid cells of the map;
  * positions and poses are in the map's frame [m].
@@ -151,7 +179,7 @@ private:
   static constexpr uint32_t kDilatedUnreached = 0xfffffff1u;  ///< free but dilated, not reached
   static constexpr uint32_t kBlocked = 0xfffffff2u;           ///< not free (or on the border)
   static constexpr uint32_t kNotDilated = 0xfffffff3u;        ///< the cell's tile is not dilated yet
-  std::vector<uint32_t> dist_;
+  std::vector<uint32_t, detail::HugePageAllocator<uint32_t>> dist_;
   int cache_width_{0};  ///< grid size dist_ and clear_ were made for
   int cache_height_{0};
   std::vector<uint32_t> reached_;  ///< cells whose dist_ was set, to reset them cheaply

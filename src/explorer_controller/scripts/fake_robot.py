@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Tiny fake robot for the controller's rostest: integrates cmd_vel as an exact unicycle and
 publishes odom, tf odom->base_footprint and a 360-beam scan of one virtual wall (x = ~wall_x in
-the odom frame; none when ~wall_x is not set). Not a simulator: explorer_sim is that."""
+the odom frame; none when ~wall_x is not set). ~odom_mode (std_msgs/String) injects faults:
+"pause" stops the odometry messages, "nan" makes them non-finite, "normal" restores them.
+Not a simulator: explorer_sim is that."""
 import math
 
 import rospy
@@ -9,6 +11,7 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
 
 
 class FakeRobot:
@@ -27,7 +30,12 @@ class FakeRobot:
         self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=1)
         self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=1)
         self.tf = tf2_ros.TransformBroadcaster()
+        self.odom_mode = "normal"
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd, queue_size=1)
+        rospy.Subscriber("~odom_mode", String, self.on_mode, queue_size=1)
+
+    def on_mode(self, msg):
+        self.odom_mode = msg.data
 
     def on_cmd(self, msg):
         if math.isfinite(msg.linear.x) and math.isfinite(msg.angular.z):
@@ -55,7 +63,10 @@ class FakeRobot:
         odom.pose.pose.orientation.w = qw
         odom.twist.twist.linear.x = self.v
         odom.twist.twist.angular.z = self.w
-        self.odom_pub.publish(odom)
+        if self.odom_mode == "nan":
+            odom.pose.pose.position.x = float("nan")
+        if self.odom_mode != "pause":
+            self.odom_pub.publish(odom)
         t = TransformStamped()
         t.header = odom.header
         t.child_frame_id = self.base_frame

@@ -6,6 +6,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <std_msgs/String.h>
 
 #include <cmath>
 #include <functional>
@@ -20,6 +21,7 @@ public:
   Fixture()
   {
     path_pub = nh.advertise<nav_msgs::Path>("test_path", 1, true);
+    mode_pub = nh.advertise<std_msgs::String>("robot/odom_mode", 1, true);
     status_sub = nh.subscribe("controller/status", 10, &Fixture::onStatus, this);
     odom_sub = nh.subscribe("odom", 10, &Fixture::onOdom, this);
     cmd_sub = nh.subscribe("cmd_vel", 10, &Fixture::onCmd, this);
@@ -74,7 +76,13 @@ public:
   bool inState(uint8_t s) const { return status && status->state == s; }
 
   ros::NodeHandle nh;
-  ros::Publisher path_pub;
+  ros::Publisher path_pub, mode_pub;
+  void odomMode(const std::string& m)
+  {
+    std_msgs::String s;
+    s.data = m;
+    mode_pub.publish(s);
+  }
   ros::Subscriber status_sub, odom_sub, cmd_sub;
   explorer_msgs::ControllerStatus::ConstPtr status;
   nav_msgs::Odometry::ConstPtr odom;
@@ -143,6 +151,26 @@ TEST(ControllerFollow, RefusesAPathInAnUnknownFrame)
   ASSERT_TRUE(f->waitFor([] { return f->inState(Status::FAILED); }, 10.0));
   EXPECT_NE(f->status->message.find("nowhere"), std::string::npos) << f->status->message;
   EXPECT_EQ(f->cmd->linear.x, 0.0);
+}
+
+TEST(ControllerFollow, StaleOrNonFiniteOdometryStops)
+{
+  f->sendPath({{1.0, 1.4, M_PI}}, "map");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::ROTATING) || f->inState(Status::TRACKING); }, 10.0));
+  f->odomMode("pause");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::FAILED); }, 10.0));
+  EXPECT_NE(f->status->message.find("odometry stale"), std::string::npos) << f->status->message;
+  f->waitFor([] { return false; }, 0.2);
+  EXPECT_EQ(f->cmd->linear.x, 0.0);
+  EXPECT_EQ(f->cmd->angular.z, 0.0);
+  f->odomMode("nan");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::FAILED) && f->status->message.find("non-finite") != std::string::npos; }, 10.0))
+      << f->status->message;
+  EXPECT_EQ(f->cmd->linear.x, 0.0);
+  // Good odometry again: the same path goes on.
+  f->odomMode("normal");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::ROTATING) || f->inState(Status::TRACKING); }, 10.0));
+  EXPECT_TRUE(f->finite_cmds);
 }
 
 TEST(ControllerFollow, EmptyPathStops)

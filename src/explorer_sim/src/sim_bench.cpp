@@ -134,6 +134,9 @@ int main(int argc, char** argv)
   if (poses.empty())
     poses.emplace_back(0.0, 0.0);
 
+  // Only the figures on stdout: the nodelet's INFO lines would mix with them.
+  if (ros::console::set_logger_level(ROSCONSOLE_DEFAULT_NAME, ros::console::levels::Warn))
+    ros::console::notifyLoggerLevelsChanged();
   ros::NodeHandle nh;
   Trial trial;
   auto on_clock = [&](const rosgraph_msgs::Clock::ConstPtr& msg) {

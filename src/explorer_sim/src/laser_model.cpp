@@ -7,7 +7,7 @@
 namespace explorer_sim
 {
 LaserModel::LaserModel(const LaserConfig& config, uint32_t seed)
-  : config_(config), rng_(seed), noise_(0.0, config.noise_stddev > 0.0 ? config.noise_stddev : 1.0)
+  : config_(config), rng_(seed), noise_(0.0f, config.noise_stddev > 0.0 ? static_cast<float>(config.noise_stddev) : 1.0f)
 {
   const bool full_circle = config.fov >= 2.0 * M_PI - 1e-9;
   if (full_circle)

@@ -47,7 +47,7 @@ private:
   double increment_{0.0};
   std::vector<double> cos_, sin_;  ///< beam directions in the laser frame
   std::mt19937 rng_;
-  std::normal_distribution<double> noise_;
+  std::normal_distribution<float> noise_;
 };
 
 }  // namespace explorer_sim

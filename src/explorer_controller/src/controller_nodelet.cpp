@@ -74,14 +74,6 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ControllerParams params;
     forEachParam(params, [&](const char* name, auto& field) { pnh.param(name, field, field); });
-    const std::string why = params.validate();
-    if (!why.empty())
-    {
-      NODELET_FATAL("controller: refusing parameters: %s", why.c_str());
-      throw std::invalid_argument("controller: " + why);
-    }
-    controller_ = std::make_unique<AdaptivePurePursuit>(params);
-
     pnh.param("map_frame", global_frame_, std::string("map"));
     pnh.param("global_frame", global_frame_, global_frame_);
     pnh.param("base_frame", base_frame_, std::string("base_footprint"));
@@ -90,12 +82,28 @@ private:
     pnh.param("scan_timeout", scan_timeout_, 0.5);
     pnh.param("require_scan", require_scan_, true);
     pnh.param("use_map", use_map_, false);
-    if (!(control_rate_ > 0.0 && std::isfinite(control_rate_)) || !(odom_timeout_ > 0.0) || !(scan_timeout_ > 0.0))
+    std::string why = params.validate();
+    if (why.empty() && !(control_rate_ > 0.0 && std::isfinite(control_rate_)))
+      why = "control_rate must be positive, got " + std::to_string(control_rate_);
+    if (why.empty() && !(odom_timeout_ > 0.0 && scan_timeout_ > 0.0))
+      why = "odom_timeout and scan_timeout must be positive, got " + std::to_string(odom_timeout_) + ", " +
+            std::to_string(scan_timeout_);
+    if (why.empty() && (global_frame_.empty() || base_frame_.empty()))
+      why = "global_frame and base_frame must not be empty";
+    if (!why.empty())
     {
-      NODELET_FATAL("controller: control_rate %g, odom_timeout %g and scan_timeout %g must be positive", control_rate_,
-                    odom_timeout_, scan_timeout_);
-      throw std::invalid_argument("controller: bad control_rate / odom_timeout / scan_timeout");
+      // Refused: no command is ever published. Not thrown, so other nodelets in the manager live
+      // on; a latched FAILED status says why.
+      NODELET_FATAL("controller: refusing parameters: %s; not starting", why.c_str());
+      status_pub_ = pnh.advertise<explorer_msgs::ControllerStatus>(kStatusTopic, 1, true);
+      explorer_msgs::ControllerStatus status;
+      status.header.stamp = ros::Time::now();
+      status.state = explorer_msgs::ControllerStatus::FAILED;
+      status.message = "refusing parameters: " + why;
+      status_pub_.publish(status);
+      return;
     }
+    controller_ = std::make_unique<AdaptivePurePursuit>(params);
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);

@@ -135,9 +135,11 @@ int main(int argc, char** argv)
     poses.emplace_back(0.0, 0.0);
 
   // Only the figures on stdout: the nodelet's INFO lines would mix with them.
-  if (ros::console::set_logger_level(ROSCONSOLE_DEFAULT_NAME, ros::console::levels::Warn))
+  if (ros::console::set_logger_level(ROSCONSOLE_ROOT_LOGGER_NAME, ros::console::levels::Warn))
     ros::console::notifyLoggerLevelsChanged();
   ros::NodeHandle nh;
+  // As in a real setup; this process keeps wall time (it read /use_sim_time at start-up).
+  ros::param::set("/use_sim_time", true);
   Trial trial;
   auto on_clock = [&](const rosgraph_msgs::Clock::ConstPtr& msg) {
     ++trial.clocks;

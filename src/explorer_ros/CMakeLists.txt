@@ -28,6 +28,6 @@ install(TARGETS ${PROJECT_NAME}
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_conversions test/test_conversions.cpp)
-  target_link_libraries(test_conversions ${PROJECT_NAME})
+  catkin_add_gtest(${PROJECT_NAME}_test_conversions test/test_conversions.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME})
 endif()

@@ -55,8 +55,8 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t kinematics laser world simulator params)
-    catkin_add_gtest(test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-    target_link_libraries(test_${t} ${PROJECT_NAME} yaml-cpp)
+    catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME} yaml-cpp)
   endforeach()
   target_compile_definitions(test_params PRIVATE
     SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/sim.yaml"

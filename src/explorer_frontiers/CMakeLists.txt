@@ -53,7 +53,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()
-  target_compile_definitions(test_params PRIVATE
+  target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE
     FRONTIERS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   add_rostest_gtest(test_frontier_nodelet test/frontier_nodelet.test test/test_frontier_nodelet.cpp)
   target_link_libraries(test_frontier_nodelet ${catkin_LIBRARIES})

@@ -58,15 +58,15 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME} yaml-cpp)
   endforeach()
-  target_compile_definitions(test_params PRIVATE
+  target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE
     SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/sim.yaml"
     PROFILE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/turtlebot2_kobuki.yaml")
 
   find_package(rostest REQUIRED)
-  add_rostest_gtest(test_simulator_ros test/simulator.test test/test_simulator_ros.cpp)
-  target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
-  add_dependencies(test_simulator_ros ${catkin_EXPORTED_TARGETS} simulator_node ${PROJECT_NAME}_nodelet)
-  add_rostest_gtest(test_waypoint_driver test/waypoint_driver.test test/test_waypoint_driver.cpp)
-  target_link_libraries(test_waypoint_driver ${catkin_LIBRARIES})
-  add_dependencies(test_waypoint_driver ${catkin_EXPORTED_TARGETS} simulator_node ${PROJECT_NAME}_nodelet)
+  add_rostest_gtest(sim_test_simulator_ros test/simulator.test test/sim_test_simulator_ros.cpp)
+  target_link_libraries(sim_test_simulator_ros ${catkin_LIBRARIES})
+  add_dependencies(sim_test_simulator_ros ${catkin_EXPORTED_TARGETS} simulator_node ${PROJECT_NAME}_nodelet)
+  add_rostest_gtest(sim_test_waypoint_driver test/waypoint_driver.test test/test_waypoint_driver.cpp)
+  target_link_libraries(sim_test_waypoint_driver ${catkin_LIBRARIES})
+  add_dependencies(sim_test_waypoint_driver ${catkin_EXPORTED_TARGETS} simulator_node ${PROJECT_NAME}_nodelet)
 endif()

@@ -70,9 +70,15 @@ InflatedRowStream::InflatedRowStream(const OccupancyGrid& grid, const OccupancyT
 {
   words_ = packedWords(grid.geometry.width);
   radius_ = disc.radius_cells;
-  ring_rows_ = 2 * radius_ + 1;
+  ring_rows_ = 2 * radius_ + 2;  // the window of 2R + 1 rows, plus one row of look-ahead in feed mode
   ring_.assign(static_cast<std::size_t>(ring_rows_) * (radius_ + 1) * words_, 0);
   out_.assign(words_, 0);
+}
+
+void InflatedRowStream::dilate(int r)
+{
+  for (int w = 1; w <= radius_; ++w)
+    dilateRowBits(slot(r, w - 1), words_, slot(r, w));
 }
 
 void InflatedRowStream::load(int r)
@@ -83,30 +89,41 @@ void InflatedRowStream::load(int r)
             nullptr, nullptr, d0);
   else
     std::fill(d0, d0 + words_, 0);
-  for (int w = 1; w <= radius_; ++w)
-    dilateRowBits(slot(r, w - 1), words_, slot(r, w));
+  dilate(r);
 }
 
-const uint64_t* InflatedRowStream::row(int y)
+void InflatedRowStream::push(const uint64_t* occupied)
 {
-  // Rows y - R .. y + R must be in the ring; rows above the grid contribute nothing.
-  const int need = y + radius_;
-  int from = std::max(loaded_up_to_ + 1, need - 2 * radius_);
-  for (int r = from; r <= need; ++r)
-    if (r >= 0)
-      load(r);
-  loaded_up_to_ = std::max(loaded_up_to_, need);
+  const int r = ++loaded_up_to_;
+  std::copy(occupied, occupied + words_, slot(r, 0));
+  dilate(r);
+}
+
+const uint64_t* InflatedRowStream::inflated(int y)
+{
   std::fill(out_.begin(), out_.end(), 0);
   for (int dy = -radius_; dy <= radius_; ++dy)
   {
     const int r = y + dy;
-    if (r < 0 || r >= grid_.geometry.height)
+    if (r < 0 || r >= grid_.geometry.height || r > loaded_up_to_)
       continue;
     const uint64_t* src = slot(r, disc_.half_width[dy + radius_]);
     for (int k = 0; k < words_; ++k)
       out_[k] |= src[k];
   }
   return out_.data();
+}
+
+const uint64_t* InflatedRowStream::row(int y)
+{
+  // Rows y - R .. y + R must be in the ring; rows above the grid contribute nothing.
+  const int need = y + radius_;
+  const int from = std::max(loaded_up_to_ + 1, need - 2 * radius_);
+  for (int r = from; r <= need; ++r)
+    if (r >= 0)
+      load(r);
+  loaded_up_to_ = std::max(loaded_up_to_, need);
+  return inflated(y);
 }
 
 }  // namespace explorer_core

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "explorer_core/bit_rows.h"
 #include "explorer_core/inflation.h"
@@ -85,6 +86,34 @@ TEST(InflatedRowStream, RowsMaySkipAhead)
     const uint64_t* bits = s.row(y);
     for (int x = 0; x < 80; ++x)
       ASSERT_EQ(bit(bits, x), want.at<uint8_t>(y, x) != 0) << x << "," << y;
+  }
+}
+
+TEST(InflatedRowStream, FeedModeMatchesInflate)
+{
+  std::mt19937 rng(99);
+  const OccupancyThresholds t;
+  // Each radius with rows pushed exactly R ahead, or one further (allowed).
+  const std::pair<double, int> cases[] = {{0.0, 0}, {0.0, 1}, {0.227, 0}, {0.227, 1}, {0.5, 1}};
+  for (const auto& [radius, ahead] : cases)
+  {
+    const OccupancyGrid grid = randomGrid(130, 41, rng);
+    const cv::Mat want = explorer_core::inflate(explorer_core::obstacleMask(grid, t), radius, 0.05);
+    explorer_core::InflatedRowStream s(grid, t, explorer_core::CellDisc::make(radius, 0.05));
+    const int words = explorer_core::packedWords(130), r = s.radius();
+    std::vector<uint64_t> occ(words);
+    int pushed = 0;
+    for (int y = 0; y < grid.geometry.height; ++y)
+    {
+      for (; pushed < std::min(grid.geometry.height, y + r + 1 + ahead); ++pushed)
+      {
+        explorer_core::packRow(grid.data.data() + pushed * 130, 130, t, nullptr, nullptr, occ.data());
+        s.push(occ.data());
+      }
+      const uint64_t* bits = s.inflated(y);
+      for (int x = 0; x < 130; ++x)
+        ASSERT_EQ(bit(bits, x), want.at<uint8_t>(y, x) != 0) << "radius " << radius << " ahead " << ahead << " cell " << x << "," << y;
+    }
   }
 }
 

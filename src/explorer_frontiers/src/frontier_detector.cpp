@@ -71,31 +71,38 @@ void FrontierDetector::findFrontierCells()
   const int h = g.height;
   const int words = explorer_core::packedWords(w);
   frontier_cells_.clear();
-  // Rows are packed 64 cells to a word. Free and unknown bits of rows r-1, r, r+1 roll in a ring;
-  // for the 8-neighbourhood the unknown rows are also dilated by one cell horizontally (the 3x3
-  // kernel is separable). The dilated obstacles stream row by row from explorer_core.
-  std::vector<uint64_t> fre(3 * words), unk(3 * words), unk_h(3 * words);
-  auto ring = [&](std::vector<uint64_t>& v, int r) { return v.data() + ((r + 3) % 3) * words; };
-  auto load = [&](int r) {
-    uint64_t* u = ring(unk, r);
-    if (r < 0 || r >= h)
-      std::fill(u, u + words, 0);
-    else
-      explorer_core::packRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, thresholds_, ring(fre, r), u,
-                             nullptr);
-    explorer_core::dilateRowBits(u, words, ring(unk_h, r));
-  };
+  // One read of the grid: each row is packed (64 cells to a word) into free, unknown and occupied
+  // bits. Occupied rows feed the disc dilation (explorer_core::InflatedRowStream), which needs R
+  // rows of look-ahead, so row y is examined once row y + L (L = max(1, R)) is packed; free and
+  // unknown rows wait in a ring of L + 2. For the 8-neighbourhood the unknown rows are also
+  // dilated by one cell horizontally (the 3x3 kernel is separable).
   explorer_core::InflatedRowStream inflated(*grid_, thresholds_, disc_);
-  load(-1);
-  load(0);
+  const int lag = std::max(1, inflated.radius());
+  const int ring_rows = lag + 2;
+  std::vector<uint64_t> fre(ring_rows * words), unk(ring_rows * words), unk_h(ring_rows * words), occ(words);
+  const std::vector<uint64_t> zero(words, 0);
+  auto ring = [&](const std::vector<uint64_t>& v, int r) -> const uint64_t* {
+    return r < 0 || r >= h ? zero.data() : v.data() + (r % ring_rows) * words;
+  };
   const bool eight = params_.neighbourhood == 8;
-  for (int r = 0; r < h; ++r)
+  for (int r = 0; r < h + lag; ++r)
   {
-    load(r + 1);
-    const uint64_t* free_bits = ring(fre, r);
-    const uint64_t* above = eight ? ring(unk_h, r + 1) : ring(unk, r + 1);
-    const uint64_t* below = eight ? ring(unk_h, r - 1) : ring(unk, r - 1);
-    const uint64_t* same = ring(unk_h, r);
+    if (r < h)
+    {
+      const std::size_t slot = static_cast<std::size_t>(r % ring_rows) * words;
+      explorer_core::packRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, thresholds_, &fre[slot],
+                             &unk[slot], occ.data());
+      explorer_core::dilateRowBits(&unk[slot], words, &unk_h[slot]);
+      if (r <= h - 1)
+        inflated.push(occ.data());
+    }
+    const int y = r - lag;
+    if (y < 0)
+      continue;
+    const uint64_t* free_bits = ring(fre, y);
+    const uint64_t* above = eight ? ring(unk_h, y + 1) : ring(unk, y + 1);
+    const uint64_t* below = eight ? ring(unk_h, y - 1) : ring(unk, y - 1);
+    const uint64_t* same = ring(unk_h, y);
     const uint64_t* blocked = nullptr;
     for (int k = 0; k < words; ++k)
     {
@@ -105,13 +112,13 @@ void FrontierDetector::findFrontierCells()
       if (!cand)
         continue;
       if (!blocked)
-        blocked = inflated.row(r);
+        blocked = inflated.inflated(y);
       cand &= ~blocked[k];
       while (cand)
       {
         const int b = __builtin_ctzll(cand);
         cand &= cand - 1;
-        frontier_cells_.push_back(Cell{k * 64 + b, r});
+        frontier_cells_.push_back(Cell{k * 64 + b, y});
       }
     }
   }

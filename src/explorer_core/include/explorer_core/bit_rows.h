@@ -28,7 +28,7 @@ void dilateRowBits(const uint64_t* in, int words, uint64_t* out);
  * centre lies within the disc of an occupied cell's centre), produced one packed row at a time.
  * A disc is the union of its row spans, so row y is the OR over dy of the occupied bits of row
  * y + dy dilated horizontally by half_width[dy]; each grid row is packed and dilated once, in a
- * ring of 2R + 1 rows. The grid must outlive the stream.
+ * ring of 2R + 2 rows. The grid must outlive the stream.
  */
 class InflatedRowStream
 {
@@ -40,12 +40,24 @@ public:
    * cheap case is y, y + 1, ...). The pointer is valid until the next call.
    */
   const uint64_t* row(int y);
+
+  /**
+   * Feed mode, instead of row(): hands over the packed occupied bits of the next row (0, 1, ...),
+   * e.g. from a packRow() the caller does anyway, so that the grid is read once.
+   */
+  void push(const uint64_t* occupied);
+  /// Feed mode: inflated bits of row y, once rows up to min(height - 1, y + R) and at most one
+  /// further were pushed (the ring holds 2R + 2 rows). Valid until the next call.
+  const uint64_t* inflated(int y);
+
   int words() const { return words_; }
+  int radius() const { return radius_; }
 
 private:
-  /// Dilations 0..R of row r's occupied bits, in ring slot r mod (2R + 1).
+  /// Dilations 0..R of row r's occupied bits, in ring slot r mod (2R + 2).
   uint64_t* slot(int r, int w) { return ring_.data() + ((static_cast<std::size_t>(r % ring_rows_) * (radius_ + 1) + w) * words_); }
   void load(int r);
+  void dilate(int r);
 
   const OccupancyGrid& grid_;
   OccupancyThresholds thresholds_;

@@ -25,6 +25,13 @@ FrontierResult FrontierPipeline::update(const explorer_core::Pose2D& robot, doub
     return result;
   }
   result.frontier_cells = detector_.frontierCellCount();
+  if (clusters_.empty())
+  {
+    // Nothing to reach (e.g. an all-unknown map, or exploration finished): an empty answer, not a
+    // complaint about the robot's pose.
+    result.status = ReachStatus::kOk;
+    return result;
+  }
   result.frontiers = clusters_;
   result.status = detector_.computeReachability(robot, result.frontiers, result.message);
   if (result.status != ReachStatus::kOk)

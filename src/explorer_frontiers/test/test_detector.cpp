@@ -298,6 +298,7 @@ TEST(BadInput, ClearErrorsOrEmptyResultsNeverACrash)
   // All unknown: a valid map with no frontier.
   ASSERT_TRUE(pipe.setMap(makeGrid(10, 10, kUnknown), err));
   FrontierResult r = pipe.update(Pose2D{0.5, 0.5, 0.0}, 0.0);
+  EXPECT_EQ(r.status, ReachStatus::kOk) << r.message;
   EXPECT_TRUE(r.frontiers.empty());
   EXPECT_EQ(r.selected, -1);
   // Robot outside the map, inside an obstacle, NaN.

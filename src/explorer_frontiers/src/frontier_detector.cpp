@@ -436,7 +436,9 @@ void FrontierDetector::wavefront(std::size_t start)
   // Dial's bucket queue: edge costs are at most kDiagonal, so kDiagonal + 1 buckets in a ring hold
   // every pending distance.
   constexpr std::size_t kBuckets = kDiagonal + 1;
-  std::array<std::vector<uint32_t>, kBuckets> bucket;
+  auto& bucket = buckets_;  // a member, so that capacity survives between updates
+  for (auto& b : bucket)
+    b.clear();
   uint8_t* clear = clear_.ptr<uint8_t>(0);
   dist_[start] = 0;
   reached_.push_back(static_cast<uint32_t>(start));

@@ -1,6 +1,7 @@
 // Frontier detection, clustering, viewpoints, reachability and information gain. No ROS here.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -182,6 +183,7 @@ private:
   std::vector<uint32_t, detail::HugePageAllocator<uint32_t>> dist_;
   int cache_width_{0};  ///< grid size dist_ and clear_ were made for
   int cache_height_{0};
+  std::array<std::vector<uint32_t>, kDiagonal + 1> buckets_;  ///< Dial's queue, one bucket per distance mod 15
   std::vector<uint32_t> reached_;  ///< cells whose dist_ was set, to reset them cheaply
   bool reach_valid_{false};
 

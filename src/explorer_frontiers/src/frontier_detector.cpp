@@ -126,6 +126,8 @@ void FrontierDetector::findFrontierCells()
 
 namespace
 {
+/// Disjoint sets with path halving; the smaller index becomes the root, so each component's root
+/// is its first cell in row-major order and components come out in a stable order.
 struct UnionFind
 {
   std::vector<uint32_t> parent;
@@ -198,6 +200,7 @@ void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
   for (std::size_t i = 0; i < n; ++i)
     comps[comp_of[i]].push_back(fc[i]);
 
+  // The size threshold is a length: cells x resolution, independent of the map's resolution.
   const double min_cells = params_.min_frontier_length / g.resolution;
   for (auto& cells : comps)
     if (static_cast<double>(cells.size()) >= min_cells - 1e-9)
@@ -225,7 +228,8 @@ void principalAxis(const std::vector<Cell>& cells, double& mx, double& my, doubl
     syy += dy * dy;
     sxy += dx * dy;
   }
-  // Orientation of the major axis of the 2x2 covariance.
+  // Orientation of the major axis of the 2x2 covariance [sxx sxy; sxy syy]:
+  // tan(2 theta) = 2 sxy / (sxx - syy).
   const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
   ax = std::cos(theta);
   ay = std::sin(theta);
@@ -343,6 +347,7 @@ bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& 
     return false;
   }
   const GridGeometry& g = grid.geometry;
+  // Cell indices are stored as uint32 in the wavefront and bucket queues.
   if (g.width > 65535 || g.height > 65535 || g.size() >= 0xffffffffu)
   {
     error = "frontiers: grid " + g.describe() + " is too large (at most 65535 cells a side, 2^32 cells)";
@@ -395,6 +400,8 @@ void FrontierDetector::ensureTile(int tx, int ty)
   const int t = 1 << kTileShift;
   const cv::Rect roi = cv::Rect(tx * t, ty * t, t, t) & cv::Rect(0, 0, g.width, g.height);
   explorer_core::inflateRegion(*grid_, thresholds_, disc_, roi, clear_);
+  // Turn the dilation (255 / 0) into the three traversal classes, and seed the wavefront state.
+  // Border cells are blocked so that the wavefront never needs bounds checks on its neighbours.
   const uint8_t fm = static_cast<uint8_t>(params_.free_max);
   for (int y = roi.y; y < roi.y + roi.height; ++y)
   {
@@ -421,6 +428,7 @@ bool FrontierDetector::isClear(const Cell& c)
 
 void FrontierDetector::resetWavefront()
 {
+  // Only the cells the last wavefront wrote: cheaper than refilling the whole grid.
   const uint8_t* c = clear_.ptr<uint8_t>(0);
   for (uint32_t i : reached_)
     dist_[i] = c[i] == 2 ? kDilatedUnreached : kClearUnreached;
@@ -449,6 +457,8 @@ void FrontierDetector::wavefront(std::size_t start)
     auto& b = bucket[d % kBuckets];
     for (std::size_t k = 0; k < b.size(); ++k)
     {
+      // Entries are not removed when a shorter distance is found later (no decrease-key); the stale
+      // copy is recognised here by its distance.
       const uint32_t u = b[k];
       if (dist_[u] != d)
         continue;  // a shorter path reached it after it was queued
@@ -519,7 +529,8 @@ ReachStatus FrontierDetector::computeReachability(const explorer_core::Pose2D& r
     return ReachStatus::kPoseOutsideMap;
   }
   // The robot's own cell may be unknown (a fresh map) or marked by noise: start from the nearest
-  // free cell under the footprint instead.
+  // free cell under the footprint instead. Clear cells are preferred over dilated ones, so that
+  // a robot touching a wall starts from the clear side when there is one within its radius.
   Cell start{-1, -1};
   const int r = std::max(1, static_cast<int>(std::ceil(params_.robot_radius / g.resolution)));
   double best = 1e300;
@@ -594,6 +605,8 @@ void FrontierDetector::placeViewpoint(Frontier& f)
   f.viewpoint.x = g.cellCenterX(best.x);
   f.viewpoint.y = g.cellCenterY(best.y);
   // Face the frontier: along its normal when standing on it, else towards its median cell.
+  // (A heading towards unknown space is what a 360-degree lidar needs least, but the planner and
+  // the paper's orientation cost both want one; facing the frontier also suits a forward camera.)
   if (best == f.median_cell)
     f.viewpoint.yaw = frontierNormalYaw(f);
   else
@@ -613,7 +626,9 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   if (!grid_)
     return;
   const GridGeometry& g = grid_->geometry;
-  // Distinct unknown cells: stamp a window of the sensor's reach around each viewpoint.
+  // Distinct unknown cells: stamp a window of the sensor's reach around each viewpoint. Rays
+  // overlap near the origin, so counting traversed cells would overweight the first metre; a
+  // generation counter avoids clearing the window between viewpoints.
   const int r = static_cast<int>(std::ceil(params_.sensor_range / g.resolution)) + 1;
   const int side = 2 * r + 1;
   gain_stamp_.assign(static_cast<std::size_t>(side) * side, 0);

@@ -48,7 +48,8 @@ struct Trial
   double sim0{0}, sim1{0};
   double cpu0{0}, cpu1{0};
   WallClock::time_point wall0, wall1;
-  std::atomic<long> scans{0}, odoms{0}, tfs{0}, clocks{0};
+  std::atomic<long> clocks{0};
+  std::vector<double> scan_stamps, odom_stamps;  ///< [s] sim time, guarded by mutex
 };
 
 /// CPU time [s] of this whole process (simulator, subscribers, roscpp threads).
@@ -151,7 +152,8 @@ int main(int argc, char** argv)
       trial.sim0 = t;
       trial.wall0 = WallClock::now();
       trial.cpu0 = cpuSeconds();
-      trial.scans = trial.odoms = trial.tfs = 0;
+      trial.scan_stamps.clear();
+      trial.odom_stamps.clear();
     }
     else if (trial.state == 2 && t >= trial.sim0 + trial.span)
     {
@@ -166,13 +168,19 @@ int main(int argc, char** argv)
   if (!clock_only)
   {
   scan_sub =
-      nh.subscribe<sensor_msgs::LaserScan>("scan", 1000, [&](const sensor_msgs::LaserScan::ConstPtr&) { ++trial.scans; });
+      nh.subscribe<sensor_msgs::LaserScan>("scan", 1000, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(trial.mutex);
+        trial.scan_stamps.push_back(m->header.stamp.toSec());
+      });
   odom_sub =
-      nh.subscribe<nav_msgs::Odometry>("odom", 1000, [&](const nav_msgs::Odometry::ConstPtr&) { ++trial.odoms; });
+      nh.subscribe<nav_msgs::Odometry>("odom", 1000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(trial.mutex);
+        trial.odom_stamps.push_back(m->header.stamp.toSec());
+      });
   truth_sub = nh.subscribe<nav_msgs::Odometry>("base_pose_ground_truth", 1000,
                                                                [&](const nav_msgs::Odometry::ConstPtr&) {});
   tf_sub =
-      nh.subscribe<tf2_msgs::TFMessage>("/tf", 1000, [&](const tf2_msgs::TFMessage::ConstPtr&) { ++trial.tfs; });
+      nh.subscribe<tf2_msgs::TFMessage>("/tf", 1000, [&](const tf2_msgs::TFMessage::ConstPtr&) {});
   }
   ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   ros::AsyncSpinner spinner(1);
@@ -237,10 +245,16 @@ int main(int argc, char** argv)
       }
       const double wall = std::chrono::duration<double>(trial.wall1 - trial.wall0).count();
       const double sim = trial.sim1 - trial.sim0;
+      // Let the subscriber queues drain, then count what was stamped within the trial.
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      auto within = [&](const std::vector<double>& v) {
+        std::lock_guard<std::mutex> lock(trial.mutex);
+        return std::count_if(v.begin(), v.end(), [&](double t) { return t > trial.sim0 && t <= trial.sim1; });
+      };
       rtf.push_back(sim / wall);
       cpu_rtf.push_back(sim / (trial.cpu1 - trial.cpu0));
-      scan_rate.push_back(trial.scans / sim);
-      odom_rate.push_back(trial.odoms / sim);
+      scan_rate.push_back(within(trial.scan_stamps) / sim);
+      odom_rate.push_back(within(trial.odom_stamps) / sim);
     }
     std::printf("%s=%.1f\n", lidar.key, median(rtf));
     std::printf("%s_min=%.1f\n%s_max=%.1f\n", lidar.key, *std::min_element(rtf.begin(), rtf.end()), lidar.key,

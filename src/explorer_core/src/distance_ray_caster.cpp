@@ -11,9 +11,10 @@ namespace explorer_core
 {
 namespace
 {
-/// Below this safe advance [cells] sphere tracing gains too little: traverse cells exactly.
+// Thresholds on the stored step value (1 + safe advance in 1/16 cells, see kUnits).
+/// Below a safe advance of 1.5 cells sphere tracing gains too little: traverse cells exactly.
 constexpr int kMinJump = static_cast<int>(1.5 * 16) + 1;
-/// During exact traversal, a cell with at least this safe advance resumes sphere tracing.
+/// During exact traversal, a cell with a safe advance of 3 cells resumes sphere tracing.
 constexpr int kResumeJump = static_cast<int>(3.0 * 16) + 1;
 }  // namespace
 

@@ -253,6 +253,8 @@ int main(int argc, char** argv)
       };
       rtf.push_back(sim / wall);
       cpu_rtf.push_back(sim / (trial.cpu1 - trial.cpu0));
+      std::fprintf(stderr, "sim_bench: %s trial %d at (%.2f, %.2f): rtf %.1f, per cpu s %.1f\n", lidar.key, k, p.first,
+                   p.second, rtf.back(), cpu_rtf.back());
       scan_rate.push_back(within(trial.scan_stamps) / sim);
       odom_rate.push_back(within(trial.odom_stamps) / sim);
     }

@@ -27,9 +27,9 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosbag</test_depend>
-  <test_depend>python3-numpy</test_depend>
-  <test_depend>python3-yaml</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>explorer_sim</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

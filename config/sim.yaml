@@ -25,6 +25,8 @@ base_link_frame: base_link
 laser_frame: laser
 base_link_z: 0.0102          # [m] base_link above base_footprint (Kobuki)
 publish_tf: true
+publish_static_tf: true      # base_footprint->base_link->laser; the launch files turn it off and run
+                             # robot_state_publisher with the URDF (same poses) instead
 odom_origin: world           # world: odom == world at start; start: odom starts at zero
 
 # Lidar: a 360-degree RPLidar-class scanner on the top plate (pose relative to base_link).

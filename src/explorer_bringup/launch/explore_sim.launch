@@ -22,6 +22,9 @@
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
+  <!-- The robot model's frames (base_footprint -> base_link -> laser) from their own process, as on
+       the real robot; the simulator's static tf is off (its laser pose in sim.yaml is the same). -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
   <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="6"/>
@@ -36,6 +39,7 @@
     <param name="start_y" value="$(arg y)"/>
     <param name="start_yaw" value="$(arg yaw)"/>
     <param name="speed_factor" value="$(arg speed)"/>
+    <param name="publish_static_tf" value="false"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
 

@@ -14,6 +14,9 @@
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
+  <!-- The robot model's frames (base_footprint -> base_link -> laser) from their own process, as on
+       the real robot; the simulator's static tf is off (its laser pose in sim.yaml is the same). -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
   <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
 
@@ -26,6 +29,7 @@
     <param name="start_y" value="$(arg y)"/>
     <param name="start_yaw" value="$(arg yaw)"/>
     <param name="speed_factor" value="$(arg speed)"/>
+    <param name="publish_static_tf" value="false"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="mapping" args="load explorer_mapping/MappingNodelet manager"

@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- Kobuki TurtleBot 2 with a 2D lidar on its top plate, as plain URDF (xacro is not in Debian).
      Dimensions from the Kobuki and TurtleBot 2 hardware descriptions; frames follow REP-105/120:
-     base_footprint on the floor, base_link at the wheel-axle plane, laser on the top plate. -->
+     base_footprint on the floor, base_link at the wheel-axle plane, laser above base_link.
+     Every joint is fixed (the wheels are drawn, not driven), so robot_state_publisher publishes
+     the whole tree on /tf_static without any joint_states. -->
 <robot name="turtlebot2">
   <material name="dark"><color rgba="0.15 0.15 0.15 1"/></material>
   <material name="grey"><color rgba="0.6 0.6 0.6 1"/></material>
@@ -39,11 +41,10 @@
     </inertial>
   </link>
 
-  <joint name="wheel_left_joint" type="continuous">
+  <joint name="wheel_left_joint" type="fixed">
     <parent link="base_link"/>
     <child link="wheel_left_link"/>
     <origin xyz="0.00 0.115 0.0250" rpy="-1.5708 0 0"/>
-    <axis xyz="0 0 1"/>
   </joint>
   <link name="wheel_left_link">
     <visual>
@@ -51,11 +52,10 @@
       <material name="grey"/>
     </visual>
   </link>
-  <joint name="wheel_right_joint" type="continuous">
+  <joint name="wheel_right_joint" type="fixed">
     <parent link="base_link"/>
     <child link="wheel_right_link"/>
     <origin xyz="0.00 -0.115 0.0250" rpy="-1.5708 0 0"/>
-    <axis xyz="0 0 1"/>
   </joint>
   <link name="wheel_right_link">
     <visual>

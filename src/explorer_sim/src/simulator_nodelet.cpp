@@ -115,11 +115,14 @@ private:
     set_pose_srv_ = pnh.advertiseService("set_pose", &SimulatorNodelet::onSetPose, this);
     reset_srv_ = pnh.advertiseService("reset", &SimulatorNodelet::onReset, this);
     tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-    static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
-    static_tf_->sendTransform(std::vector<geometry_msgs::TransformStamped>{
-        transform(params_.base_frame, params_.base_link_frame, 0.0, 0.0, params_.base_link_z, 0.0, ros::Time(0)),
-        transform(params_.base_link_frame, params_.laser_frame, params_.laser_x, params_.laser_y, params_.laser_z,
-                  params_.laser_yaw, ros::Time(0))});
+    if (params_.publish_static_tf)
+    {
+      static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+      static_tf_->sendTransform(std::vector<geometry_msgs::TransformStamped>{
+          transform(params_.base_frame, params_.base_link_frame, 0.0, 0.0, params_.base_link_z, 0.0, ros::Time(0)),
+          transform(params_.base_link_frame, params_.laser_frame, params_.laser_x, params_.laser_y, params_.laser_z,
+                    params_.laser_yaw, ros::Time(0))});
+    }
     publishContactCount(0);
     NODELET_INFO("sim: world %s (%s), start (%.2f, %.2f, %.2f), physics %.0f Hz, scan %.1f Hz x %d beams, "
                  "speed factor %.1f%s",

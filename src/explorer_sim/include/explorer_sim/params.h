@@ -43,7 +43,11 @@ struct SimulatorParams
   std::string base_link_frame{"base_link"};
   std::string laser_frame{"laser"};
   double base_link_z{0.0102};  ///< height of base_link above base_footprint [m] (Kobuki)
-  bool publish_tf{true};       ///< tf odom->base_frame (the static ones are always published)
+  bool publish_tf{true};       ///< tf odom->base_frame
+  /// static tf base_frame->base_link_frame->laser_frame; off when robot_state_publisher sends the
+  /// robot model's frames. (Seen here: in one nodelet manager this latched /tf_static reached the
+  /// mapper but not the controller loaded after it; from its own process it reaches everyone.)
+  bool publish_static_tf{true};
   std::string odom_origin{"world"};  ///< "world": odom starts at the start pose; "start": at zero
 
   // Laser (pose relative to base_link)
@@ -110,6 +114,7 @@ void readParams(Get&& get, SimulatorParams& p)
   get("laser_frame", p.laser_frame);
   get("base_link_z", p.base_link_z);
   get("publish_tf", p.publish_tf);
+  get("publish_static_tf", p.publish_static_tf);
   get("odom_origin", p.odom_origin);
   get("laser_beams", p.laser_beams);
   get("laser_fov_deg", p.laser_fov_deg);

@@ -10,3 +10,11 @@ export ROS_LOG_DIR="${ROS_LOG_DIR:-${EXPLORER_ROOT}/build/ros_log}"
 export ROS_HOME="${ROS_HOME:-${EXPLORER_ROOT}/build/ros_home}"
 
 explorer_log() { printf '[explorer] %s\n' "$*" >&2; }
+
+# Sources the workspace's devel space; its profile scripts read unset variables, so -u is lifted meanwhile.
+explorer_source_devel() {
+  set +u
+  # shellcheck disable=SC1091
+  source "${EXPLORER_ROOT}/devel/setup.bash"
+  set -u
+}

@@ -126,6 +126,7 @@ private:
       return;
     }
     IntegrationStats stats;
+    std::string grown;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (msg->header.stamp < last_stamp_)
@@ -136,9 +137,11 @@ private:
       stats = mapper_->integrate(pose, scan_);
       last_stamp_ = msg->header.stamp;
       changed_ = true;
+      if (stats.grew)
+        grown = mapper_->geometry().describe();
     }
     if (stats.grew)
-      NODELET_INFO("mapping: map grew to %s", mapper_->geometry().describe().c_str());
+      NODELET_INFO("mapping: map grew to %s", grown.c_str());
     if (stats.clipped)
       NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: beams from (%.2f, %.2f) leave the map bounds and were cut", pose.x,
                             pose.y);

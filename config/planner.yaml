@@ -1,7 +1,7 @@
 # explorer_planner (PlannerNodelet / DubinsPlanner). Keys = PlannerParams fields; see docs/planner.md.
 # robot_radius comes from the robot profile (turtlebot2_kobuki.yaml), loaded into the same namespace.
 turning_radius: 0.2          # [m] Dubins minimum turning radius (paper: 0.2 passes sharp turns, 0.4 fails)
-safety_margin: 0.03          # [m] clearance beyond robot_radius
+safety_margin: 0.10          # [m] clearance beyond robot_radius (room for pure pursuit cutting corners)
 free_max: 25                 # occupancy <= free_max is free (SLAM maps publish probabilities)
 occupied_min: 65             # occupancy >= occupied_min is an obstacle
 unknown_policy: free         # free | forbidden | near_start
@@ -9,7 +9,7 @@ unknown_start_radius: 0.5    # [m] near_start: unknown allowed this close to the
 start_escape_radius: 0.3     # [m] clearance relaxed to the start's own within this radius of the start
 goal_tolerance: 0.1          # [m] goal position tolerance
 goal_bias: 0.05              # RRT* goal sampling probability
-range: 1.0                   # [m] RRT* maximum extension
+range: 3.0                   # [m] RRT* maximum extension (long edges cross rooms; checks skip open space)
 rewire_factor: 1.1           # RRT* k-nearest rewiring factor (>= 1)
 max_iterations: 1000         # RRT* stops at max_iterations ...
 time_budget: 0.5             # [s] ... or at the time budget, whichever first

@@ -157,9 +157,18 @@ struct DubinsTool
   ob::State* c;
 };
 
+/// Number of equal steps of at most `spacing` [m] along a curve of `length` [m]. The edge checks and
+/// the output interpolation both use it, so every returned pose is a position an edge check tested
+/// (or proved valid).
+int segmentSteps(double length, double spacing)
+{
+  return std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+}
+
 /**
- * True when every position of the forward Dubins curve s1->s2 (s1 excluded, s2 included) is valid,
- * sampled at most `step` [m] apart; samples within a proven-valid radius are skipped.
+ * True when every position of the forward Dubins curve s1->s2 at t = j/n, j = 1..n, n =
+ * segmentSteps(length, step) is valid (s1 excluded, s2 included); positions within a proven-valid
+ * radius of the last tested one are skipped.
  */
 bool checkDubinsEdge(const ob::DubinsStateSpace& space, const ob::State* s1, const ob::State* s2,
                      const ValidityRule& rule, double step, ob::State* tmp)
@@ -175,12 +184,14 @@ bool checkDubinsEdge(const ob::DubinsStateSpace& space, const ob::State* s1, con
   const auto* p1 = s1->as<Se2>();
   double x = p1->getX();
   double y = p1->getY();
-  double s = 0.0;
-  while (s < length)
+  const int n = segmentSteps(length, step);
+  const double ds = length / n;
+  int j = 0;
+  while (j < n)
   {
     // Arc length >= chord, so a move of at most safeRadius stays inside the proven-valid disc.
-    s = std::min(length, s + std::max(step, rule.safeRadius(x, y)));
-    space.interpolate(s1, s2, s / length, first, path, tmp);
+    j = std::min(n, j + std::max(1, static_cast<int>(std::floor(rule.safeRadius(x, y) / ds))));
+    space.interpolate(s1, s2, static_cast<double>(j) / n, first, path, tmp);
     const auto* p = tmp->as<Se2>();
     x = p->getX();
     y = p->getY();
@@ -476,7 +487,7 @@ std::vector<Pose2D> sampleDubins(const Pose2D& a, const Pose2D& b, double r, dou
   const double length = tool.distance(a, b);
   if (!(length > 1e-9))
     return out;
-  const int n = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+  const int n = segmentSteps(length, spacing);
   toState(a, tool.a);
   toState(b, tool.b);
   ob::DubinsStateSpace::DubinsPath path;
@@ -667,7 +678,8 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   }
 
   DubinsTool tool(P.turning_radius);
-  const double step = 0.5 * g.resolution;
+  // Edge checks and output poses share one spacing: at most path_spacing and half a cell.
+  const double step = std::min(P.path_spacing, 0.5 * g.resolution);
   const Pose2D start{req.start.x, req.start.y, explorer_core::normalizeAngle(req.start.yaw)};
   const Pose2D goal{req.goal.x, req.goal.y, explorer_core::normalizeAngle(req.goal.yaw)};
   result.stats.lower_bound = req.use_goal_heading ? tool.distance(start, goal)
@@ -691,7 +703,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   {
     result.waypoints = {start};
     finishAtGoal(tool, rule, step, result.waypoints, goal, req.use_goal_heading);
-    result.path = interpolatePath(result.waypoints, P.turning_radius, P.path_spacing);
+    result.path = interpolatePath(result.waypoints, P.turning_radius, step);
     result.stats.final_length = pathLength(tool, result.waypoints);
     result.stats.first_solution_time = result.stats.planning_time = elapsed();
     result.status = PlanStatus::kSuccess;
@@ -839,14 +851,14 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
 
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
   std::vector<Pose2D> w = postProcess(raw, exact, deadline);
-  std::vector<Pose2D> poses = interpolatePath(w, P.turning_radius, P.path_spacing);
+  std::vector<Pose2D> poses = interpolatePath(w, P.turning_radius, step);
   // Revalidation of what is returned, with the very check firstBlockedIndex() applies, so that a
   // fresh path is never reported blocked on the map it was planned on. Sampling the curves at other
   // points than the edge checks did can touch a cell they skipped: then the RRT* path is tried.
   if (blockedIndex(rule, poses, 0) >= 0)
   {
     w = raw;
-    poses = interpolatePath(w, P.turning_radius, P.path_spacing);
+    poses = interpolatePath(w, P.turning_radius, step);
     if (blockedIndex(rule, poses, 0) >= 0)
     {
       result.status = PlanStatus::kNoSolution;

@@ -47,7 +47,7 @@ std::string budgetKey(double b)
 
 int main(int argc, char** argv)
 {
-  int seeds = 20, pairs = 10, time_seeds = 5, best_iterations = 20000;
+  int seeds = 5, pairs = 5, time_seeds = 2, best_iterations = 8000;
   std::vector<std::string> configs, worlds;
   for (int i = 1; i < argc; ++i)
   {
@@ -61,9 +61,9 @@ int main(int argc, char** argv)
       return argv[++i];
     };
     if (a == "--quick")
-      seeds = 5, pairs = 4, time_seeds = 2, best_iterations = 8000;
+      seeds = 3, pairs = 3, time_seeds = 1, best_iterations = 4000;
     else if (a == "--full")
-      time_seeds = -1;
+      seeds = 20, pairs = 10, time_seeds = -1;  // the protocol: 20 seeds x 10 pairs (long)
     else if (a == "--seeds")
       seeds = std::atoi(next().c_str());
     else if (a == "--pairs")

@@ -215,6 +215,7 @@ TEST(DubinsPlanner, SharpTurnPassesWithSmallRadiusAndFailsCleanlyWithLarge)
     PlannerParams p = testParams(seed);
     p.safety_margin = 0.0;
     p.turning_radius = 0.2;
+    p.max_iterations = 3000;  // a narrow passage: more samples
     DubinsPlanner planner(p);
     planner.setMap(grid);
     const PlanResult r = planner.plan(req);
@@ -227,6 +228,8 @@ TEST(DubinsPlanner, SharpTurnPassesWithSmallRadiusAndFailsCleanlyWithLarge)
         max_x = std::max(max_x, q.x);
       EXPECT_GT(max_x, 3.0) << "seed " << seed;  // around the end of the middle wall
     }
+    else
+      std::printf("seed %d: %s: %s\n", seed, toString(r.status), r.message.c_str());
   }
   EXPECT_GE(small_ok, 9) << small_ok << " of " << runs;
 

@@ -42,7 +42,8 @@ TEST(ValidityRule, ClearanceAndPolicies)
   grid.at(20, 20) = explorer_core::kOccupied;
   grid.at(5, 5) = explorer_core::kUnknown;
   const MapSnapshot map(grid, explorer_core::OccupancyThresholds{});
-  PlannerParams p;  // clearance 0.207 m
+  PlannerParams p;
+  p.safety_margin = 0.03;  // clearance 0.207 m
   const ValidityRule rule(map, p, explorer_core::Pose2D{1.9, 1.9, 0.0});
   EXPECT_FALSE(rule.valid(g.cellCenterX(20), g.cellCenterY(20)));
   EXPECT_FALSE(rule.valid(g.cellCenterX(24), g.cellCenterY(20)));  // 0.20 m from the obstacle

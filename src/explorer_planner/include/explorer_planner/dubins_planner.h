@@ -68,7 +68,7 @@ struct PlanResult
 {
   PlanStatus status{PlanStatus::kNoMap};
   std::string message;
-  /// Poses every params.path_spacing along the path, heading = the curve's tangent; the first is the
+  /// Poses at equal steps of at most min(params.path_spacing, half a cell) along each curve, heading = the curve's tangent; the first is the
   /// start, the last the goal (within goal_tolerance, exactly when reachable). Empty on failure except
   /// for kNoSolution with a partial path towards the goal.
   std::vector<explorer_core::Pose2D> path;

@@ -23,7 +23,7 @@ struct PlannerParams
   // Robot and map.
   double turning_radius{0.2};      ///< Dubins minimum turning radius [m] (paper: 0.2 and 0.4)
   double robot_radius{0.177};      ///< disc footprint [m] (robot profile key)
-  double safety_margin{0.03};      ///< extra clearance beyond robot_radius [m]
+  double safety_margin{0.10};      ///< extra clearance beyond robot_radius [m] (room for the controller)
   int free_max{25};                ///< occupancy values in [0, free_max] are free
   int occupied_min{65};            ///< values >= occupied_min are obstacles
   std::string unknown_policy{"free"};  ///< free | forbidden | near_start
@@ -35,7 +35,7 @@ struct PlannerParams
 
   // RRT* (Karaman & Frazzoli 2011) as OMPL implements it.
   double goal_bias{0.05};          ///< probability of sampling the goal
-  double range{1.0};               ///< maximum extension length [m]
+  double range{3.0};               ///< maximum extension length [m]
   double rewire_factor{1.1};       ///< k_rrt = rewire_factor * k_rrt*
   int max_iterations{1000};        ///< termination: iterations ...
   double time_budget{0.5};         ///< ... or time [s], whichever comes first
@@ -46,7 +46,7 @@ struct PlannerParams
 
   // Post-processing.
   int shortcut_attempts{150};      ///< random Dubins shortcut attempts after vertex reduction
-  double path_spacing{0.05};       ///< spacing [m] of the returned poses
+  double path_spacing{0.05};       ///< maximum spacing [m] of the returned poses (half a cell at most)
 
   /// Checks every value; on failure `why` names the parameter and its value.
   bool validate(std::string* why = nullptr) const;

@@ -73,6 +73,7 @@ public:
   {
     if (action_)
       action_->shutdown();
+    setOmplLogSink(nullptr);  // the sink refers to this nodelet
   }
 
 private:

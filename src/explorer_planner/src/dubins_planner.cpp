@@ -737,9 +737,11 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  for (int k = 0; k < P.start_headings; ++k)
   {
     ob::ScopedState<> s(space);
-    toState(start, s.get());
+    const double turn = 2.0 * M_PI * k / P.start_headings;
+    toState(Pose2D{start.x, start.y, explorer_core::normalizeAngle(start.yaw + turn)}, s.get());
     pdef->addStartState(s);
   }
   if (req.use_goal_heading)

@@ -96,6 +96,8 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "seed", seed, "must be >= 0");
   if (shortcut_attempts < 0)
     return refuse(why, "shortcut_attempts", shortcut_attempts, "must be >= 0");
+  if (start_headings < 1 || start_headings > 64)
+    return refuse(why, "start_headings", start_headings, "must be in [1, 64]");
   if (!positive(path_spacing) || path_spacing > 1.0)
     return refuse(why, "path_spacing", path_spacing, "must be in (0, 1] m");
   return true;

@@ -254,6 +254,39 @@ TEST(DubinsPlanner, SharpTurnPassesWithSmallRadiusAndFailsCleanlyWithLarge)
   }
 }
 
+TEST(DubinsPlanner, StartHeadingsLetTheRobotTurnInPlaceInADeadEnd)
+{
+  // A 0.6 m dead-end corridor, the robot facing its closed end: the centre has 0.6 - 0.354 =
+  // 0.246 m of lateral room, less than the 2r = 0.4 m any forward U-turn needs.
+  OccupancyGrid grid = emptyGrid(4, 1, 0.05, explorer_core::kOccupied);
+  fillRect(grid, 0.2, 0.2, 3.6, 0.8, explorer_core::kFree);
+  PlanRequest req;
+  req.start = {3.2, 0.5, 0.0};
+  req.goal = {0.8, 0.5, 0.0};
+  req.use_goal_heading = false;
+  for (int seed = 1; seed <= 3; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.safety_margin = 0.0;
+    p.max_iterations = 800;
+    DubinsPlanner dubins_only(p);
+    dubins_only.setMap(grid);
+    EXPECT_EQ(dubins_only.plan(req).status, PlanStatus::kNoSolution) << "seed " << seed;
+
+    p.start_headings = 8;
+    DubinsPlanner turning(p);
+    turning.setMap(grid);
+    const PlanResult r = turning.plan(req);
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << "seed " << seed << ": " << r.message;
+    expectDrivable(turning, r, seed);
+    // The path starts where the robot stands, turned round, and runs straight down the corridor.
+    EXPECT_NEAR(r.path.front().x, 3.2, 1e-6);
+    EXPECT_NEAR(r.path.front().y, 0.5, 1e-6);
+    EXPECT_NEAR(std::abs(explorer_core::normalizeAngle(r.path.front().yaw)), M_PI, 0.3) << "seed " << seed;
+    EXPECT_LT(r.stats.final_length, 2.4 + 2 * p.goal_tolerance + 0.05) << "seed " << seed;
+  }
+}
+
 TEST(DubinsPlanner, FirstBlockedIndex)
 {
   OccupancyGrid grid = emptyGrid(6, 4);

@@ -46,6 +46,11 @@ struct PlannerParams
 
   // Post-processing.
   int shortcut_attempts{150};      ///< random Dubins shortcut attempts after vertex reduction
+  /// A differential drive turns in place: the tree is rooted at this many evenly spaced headings at
+  /// the start position (the robot's own first), so a goal behind the robot in a corridor too
+  /// narrow for a forward U-turn is still reached; the controller turns to the path's first
+  /// heading. 1: only the robot's heading (a pure Dubins vehicle).
+  int start_headings{1};
   double path_spacing{0.05};       ///< maximum spacing [m] of the returned poses (half a cell at most)
 
   /// Checks every value; on failure `why` names the parameter and its value.
@@ -79,6 +84,7 @@ void readParams(PlannerParams& p, Get&& get)
   get("early_stop_ratio", p.early_stop_ratio);
   get("seed", p.seed);
   get("shortcut_attempts", p.shortcut_attempts);
+  get("start_headings", p.start_headings);
   get("path_spacing", p.path_spacing);
 }
 

@@ -306,8 +306,10 @@ private:
     pipeline_->selector().resetHysteresis();
     res.success = true;
     res.message = "blacklisted";
-    NODELET_INFO("frontiers: blacklisted %.2f m around (%.2f, %.2f) for %s", req.radius, x, y,
-                 req.duration > 0.0 ? (std::to_string(req.duration) + " s").c_str() : "ever");
+    if (req.duration > 0.0)
+      NODELET_INFO("frontiers: blacklisted %.2f m around (%.2f, %.2f) for %.0f s", req.radius, x, y, req.duration);
+    else
+      NODELET_INFO("frontiers: blacklisted %.2f m around (%.2f, %.2f) for ever", req.radius, x, y);
     return true;
   }
 

@@ -30,6 +30,10 @@
     <rosparam command="load" file="$(arg robot_profile)"/>
     <rosparam command="load" file="$(arg config_dir)/planner.yaml"/>
     <param name="seed" value="$(arg seed)"/>
+    <!-- Frontier viewpoints need a position, not a heading: a 360-degree lidar sees all round. -->
+    <param name="use_goal_heading" value="false"/>
+    <param name="max_iterations" value="5000"/>
+    <param name="time_budget" value="2.0"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="controller" args="load explorer_controller/ControllerNodelet manager"

@@ -25,6 +25,7 @@ add_library(${PROJECT_NAME}
   src/bit_rows.cpp
   src/distance_ray_caster.cpp
   src/grid.cpp
+  src/grid_search.cpp
   src/inflation.cpp
   src/map_io.cpp
 )
@@ -38,7 +39,7 @@ install(TARGETS ${PROJECT_NAME}
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t grid ray_casting distance_ray_caster inflation map_io bit_rows)
+  foreach(t grid grid_search ray_casting distance_ray_caster inflation map_io bit_rows)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()

@@ -1,5 +1,7 @@
 #include "explorer_planner/dubins_planner.h"
 
+#include "explorer_core/grid_search.h"
+
 #include <ompl/base/Goal.h>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
@@ -283,16 +285,29 @@ private:
 class FreeCellSampler : public ob::StateSampler
 {
 public:
+  /// @param guide poses along a grid shortest path start -> goal (heading along the path); with
+  ///              probability guide_bias a sample is drawn near one of them instead of uniformly
   FreeCellSampler(const ob::StateSpace* space, std::shared_ptr<const std::vector<Cell>> cells,
-                  const explorer_core::GridGeometry& g, std::uint_fast32_t seed)
-    : ob::StateSampler(space), cells_(std::move(cells)), g_(g)
+                  const explorer_core::GridGeometry& g, std::uint_fast32_t seed,
+                  std::shared_ptr<const std::vector<Pose2D>> guide = nullptr, double guide_bias = 0.0)
+    : ob::StateSampler(space), cells_(std::move(cells)), g_(g), guide_(std::move(guide)), guide_bias_(guide_bias)
   {
     rng_.setLocalSeed(seed);
   }
   void sampleUniform(ob::State* state) override
   {
-    const Cell& c = (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
     auto* s = state->as<Se2>();
+    if (guide_ && !guide_->empty() && rng_.uniform01() < guide_bias_)
+    {
+      // Near the grid path, heading along it: the narrow passages (doors) a uniform sampler
+      // rarely hits with a drivable heading.
+      const Pose2D& q = (*guide_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(guide_->size()) - 1))];
+      s->setXY(q.x + rng_.gaussian(0.0, kGuidePositionStd), q.y + rng_.gaussian(0.0, kGuidePositionStd));
+      s->setYaw(explorer_core::normalizeAngle(q.yaw + rng_.gaussian(0.0, kGuideHeadingStd)));
+      space_->enforceBounds(state);
+      return;
+    }
+    const Cell& c = (*cells_)[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_->size()) - 1))];
     s->setXY(g_.origin_x + (c.x + rng_.uniform01()) * g_.resolution,
              g_.origin_y + (c.y + rng_.uniform01()) * g_.resolution);
     s->setYaw(rng_.uniformReal(-M_PI, M_PI));
@@ -315,9 +330,29 @@ public:
   }
 
 private:
+  static constexpr double kGuidePositionStd = 0.1;  ///< [m]
+  static constexpr double kGuideHeadingStd = 0.3;   ///< [rad]
   std::shared_ptr<const std::vector<Cell>> cells_;
   explorer_core::GridGeometry g_;
+  std::shared_ptr<const std::vector<Pose2D>> guide_;
+  double guide_bias_;
 };
+
+/// Poses along a grid path, each heading towards the path a few cells further on.
+std::vector<Pose2D> guidePoses(const explorer_core::GridGeometry& g, const std::vector<Cell>& path)
+{
+  constexpr std::size_t kAhead = 4;  // cells: smooths the 45-degree steps of the grid path
+  std::vector<Pose2D> poses;
+  poses.reserve(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    const Cell& a = path[i >= kAhead ? i - kAhead : 0];
+    const Cell& b = path[std::min(path.size() - 1, i + kAhead)];
+    poses.push_back(Pose2D{g.cellCenterX(path[i].x), g.cellCenterY(path[i].y),
+                           std::atan2(static_cast<double>(b.y - a.y), static_cast<double>(b.x - a.x))});
+  }
+  return poses;
+}
 
 /// Goal position within a tolerance, heading free; goal-biased samples take a random heading.
 class GoalPoint : public ob::GoalSampleableRegion
@@ -720,15 +755,24 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   bounds.setHigh(1, g.origin_y + g.height * g.resolution);
   space->setBounds(bounds);
   auto cells = std::make_shared<std::vector<Cell>>();
+  std::vector<uint8_t> passable(g.size(), 0);
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx)
       if (rule.valid(g.cellCenterX(cx), g.cellCenterY(cy)))
+      {
         cells->push_back(Cell{cx, cy});
+        passable[g.index(cx, cy)] = 1;
+      }
   if (cells->empty())
     cells->push_back(g.worldToCell(start.x, start.y));
+  std::shared_ptr<const std::vector<Pose2D>> guide;
+  if (P.guide_bias > 0.0)
+    guide = std::make_shared<const std::vector<Pose2D>>(guidePoses(
+        g, explorer_core::shortestGridPath(g, passable, g.worldToCell(start.x, start.y), g.worldToCell(goal.x, goal.y))));
   const auto seed = static_cast<std::uint_fast32_t>(P.seed);
-  space->setStateSamplerAllocator([cells, g, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u);
+  const double guide_bias = P.guide_bias;
+  space->setStateSamplerAllocator([cells, g, seed, guide, guide_bias](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u, guide, guide_bias);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, rule));

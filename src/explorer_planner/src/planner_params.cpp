@@ -98,6 +98,8 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "shortcut_attempts", shortcut_attempts, "must be >= 0");
   if (start_headings < 1 || start_headings > 64)
     return refuse(why, "start_headings", start_headings, "must be in [1, 64]");
+  if (!(guide_bias >= 0.0 && guide_bias < 1.0))
+    return refuse(why, "guide_bias", guide_bias, "must be in [0, 1)");
   if (!positive(path_spacing) || path_spacing > 1.0)
     return refuse(why, "path_spacing", path_spacing, "must be in (0, 1] m");
   return true;

@@ -287,6 +287,44 @@ TEST(DubinsPlanner, StartHeadingsLetTheRobotTurnInPlaceInADeadEnd)
   }
 }
 
+TEST(DubinsPlanner, GuidedSamplingThroughANarrowDoor)
+{
+  // Two rooms joined by a 0.5 m door in a wall at x = 3: 0.15 m of lateral room for the centre.
+  OccupancyGrid grid = emptyGrid(6, 3);
+  addBorder(grid);
+  fillRect(grid, 2.95, 0.0, 3.05, 1.25);
+  fillRect(grid, 2.95, 1.75, 3.05, 3.0);
+  PlanRequest req;
+  req.start = {1.0, 2.4, M_PI / 2};
+  req.goal = {5.0, 0.6, 0.0};
+  req.use_goal_heading = false;
+  const int runs = 10;
+  auto successes = [&](double guide_bias) {
+    int ok = 0;
+    for (int seed = 1; seed <= runs; ++seed)
+    {
+      PlannerParams p = testParams(seed);
+      p.safety_margin = 0.0;
+      p.max_iterations = 100;
+      p.guide_bias = guide_bias;
+      DubinsPlanner planner(p);
+      planner.setMap(grid);
+      const PlanResult r = planner.plan(req);
+      if (r.status == PlanStatus::kSuccess)
+      {
+        ++ok;
+        expectDrivable(planner, r, seed);
+      }
+    }
+    return ok;
+  };
+  const int uniform = successes(0.0);
+  const int guided = successes(0.5);
+  std::printf("narrow door, 100 iterations: %d of %d uniform, %d of %d guided\n", uniform, runs, guided, runs);
+  EXPECT_GE(guided, 9) << guided << " of " << runs;
+  EXPECT_GE(guided, uniform + 3) << "guided " << guided << ", uniform " << uniform;
+}
+
 TEST(DubinsPlanner, FirstBlockedIndex)
 {
   OccupancyGrid grid = emptyGrid(6, 4);

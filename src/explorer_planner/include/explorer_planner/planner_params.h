@@ -51,6 +51,10 @@ struct PlannerParams
   /// narrow for a forward U-turn is still reached; the controller turns to the path's first
   /// heading. 1: only the robot's heading (a pure Dubins vehicle).
   int start_headings{1};
+  /// Probability that a sample is drawn near the grid shortest path start -> goal (with the
+  /// path's heading) instead of uniformly over the free cells: doors and bends become easy for
+  /// the Dubins tree. 0: uniform sampling only (plain RRT*).
+  double guide_bias{0.0};
   double path_spacing{0.05};       ///< maximum spacing [m] of the returned poses (half a cell at most)
 
   /// Checks every value; on failure `why` names the parameter and its value.
@@ -85,6 +89,7 @@ void readParams(PlannerParams& p, Get&& get)
   get("seed", p.seed);
   get("shortcut_attempts", p.shortcut_attempts);
   get("start_headings", p.start_headings);
+  get("guide_bias", p.guide_bias);
   get("path_spacing", p.path_spacing);
 }
 

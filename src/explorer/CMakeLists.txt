@@ -18,8 +18,10 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: the state machine, the bounding polygon and the run report.
-add_library(explorer_loop src/exploration_loop.cpp src/exploration_report.cpp)
-target_link_libraries(explorer_loop ${catkin_LIBRARIES})
+find_package(OpenCV REQUIRED COMPONENTS core)
+include_directories(${OpenCV_INCLUDE_DIRS})
+add_library(explorer_loop src/escape.cpp src/exploration_loop.cpp src/exploration_report.cpp)
+target_link_libraries(explorer_loop ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
 add_library(explorer_nodelet src/exploration_nodelet.cpp)
 target_link_libraries(explorer_nodelet explorer_loop ${catkin_LIBRARIES})
@@ -35,7 +37,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t exploration_loop exploration_report polygon)
+  foreach(t escape exploration_loop exploration_report polygon)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} explorer_loop)
   endforeach()

@@ -6,6 +6,7 @@
 #include <explorer_msgs/FrontierArray.h>
 #include <explorer_msgs/PlannerStats.h>
 #include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
@@ -16,13 +17,16 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/Marker.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <sys/stat.h>
 
+#include "explorer/escape.h"
 #include "explorer/exploration_loop.h"
 #include "explorer/exploration_report.h"
 #include "explorer/polygon.h"
+#include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
@@ -55,6 +59,7 @@ public:
   {
     timer_.stop();
     status_timer_.stop();
+    recovery_timer_.stop();
   }
 
 private:
@@ -70,6 +75,7 @@ private:
     status_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("status", 10);
     done_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("done", 1, true);
     boundary_pub_ = pnh.advertise<visualization_msgs::Marker>("boundary", 1, true);
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     map_sub_ = nh.subscribe("map", 1, &ExplorationNodelet::onMap, this);
     frontier_sub_ = nh.subscribe("frontiers", 1, &ExplorationNodelet::onFrontiers, this);
     stats_sub_ = nh.subscribe("planner/stats", 10, &ExplorationNodelet::onPlannerStats, this);
@@ -84,6 +90,7 @@ private:
     publishBoundary();
 
     timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExplorationNodelet::onTimer, this);
+    recovery_timer_ = nh.createTimer(ros::Duration(0.1), &ExplorationNodelet::onRecoveryTimer, this, false, false);
     status_timer_ = nh.createTimer(ros::Duration(1.0), &ExplorationNodelet::onStatusTimer, this);
     NODELET_INFO("explorer: ready (results_dir '%s', max_time %.0f s, %s)", results_dir_.c_str(),
                  loop_params_.max_time, autostart_ ? "starting when the map and tf arrive" : "waiting for ~start");
@@ -107,6 +114,8 @@ private:
     pnh.param<std::string>("results_dir", results_dir_, "");
     pnh.param<std::string>("map_frame", map_frame_, "map");
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    pnh.param("robot_radius", robot_radius_, 0.177);
+    pnh.param("recovery", recovery_enabled_, true);
     std::vector<double> flat;
     if (pnh.getParam("boundary", flat))
     {
@@ -321,6 +330,15 @@ private:
       return;
     }
 
+    if (recovery_)
+      return;  // the recovery timer drives; the loop resumes when it is done
+    if (recovery_enabled_ && in.pose && needsRecovery(in.goal_status) && !recovery_done_for_goal_)
+    {
+      recovery_done_for_goal_ = true;
+      if (startRecovery(*in.pose))
+        return;
+    }
+
     const LoopState before = loop_->state();
     const LoopCommand cmd = loop_->step(in);
     apply(cmd);
@@ -383,6 +401,7 @@ private:
     g.target_pose.pose = explorer_ros::toRos(goal);
     move_base_->sendGoal(g);
     goal_active_ = true;
+    recovery_done_for_goal_ = false;
     goal_ = g.target_pose;
     NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
   }
@@ -437,7 +456,7 @@ private:
     explorer_msgs::ExplorationStatus s;
     s.header.stamp = ros::Time::now();
     s.header.frame_id = map_frame_;
-    s.state = static_cast<uint8_t>(loop_->state());
+    s.state = static_cast<uint8_t>(recovery_ ? LoopState::kRecovering : loop_->state());
     s.outcome = toString(loop_->outcome());
     s.goal = goal_;
     s.frontiers_left = frontiers_count_;
@@ -463,6 +482,86 @@ private:
       NODELET_INFO_THROTTLE(10.0, "explorer: %s, %.1f m2 known, %u frontiers, %.1f m travelled, %.0f s",
                             toString(loop_->state()), s.known_area, s.frontiers_left, s.distance_travelled,
                             s.elapsed_time);
+  }
+
+  // --- recovery: out of a tight spot ---------------------------------------------------------
+
+  /// A goal that ended with the robot stopped against an obstacle (controller blocked, or a start
+  /// the planner refuses) first gets a short escape move, then the loop takes the failure.
+  bool needsRecovery(GoalStatus status)
+  {
+    if (status == GoalStatus::kBlocked)
+      return true;
+    return status == GoalStatus::kPlanFailed && goal_active_ &&
+           move_base_->getState().getText().find("START_INVALID") != std::string::npos;
+  }
+
+  bool startRecovery(const explorer_core::Pose2D& pose)
+  {
+    if (!have_map_)
+      return false;
+    const cv::Mat field = explorer_core::distanceField(explorer_core::obstacleMask(map_, thresholds_),
+                                                       map_.geometry.resolution);
+    const auto move = planEscape(field, map_.geometry, pose, robot_radius_);
+    if (!move)
+    {
+      NODELET_WARN("explorer: stuck at (%.2f, %.2f) and no escape move gains clearance", pose.x, pose.y);
+      return false;
+    }
+    NODELET_WARN("explorer: recovering at (%.2f, %.2f): %s %.2f m towards %.2f rad (+%.2f m clearance)", pose.x,
+                 pose.y, move->reverse ? "backing" : "driving", move->distance, move->direction,
+                 move->clearance_gain);
+    escape_ = *move;
+    escape_start_ = pose;
+    recovery_started_at_ = now();
+    recovery_turning_ = true;
+    recovery_ = true;
+    recovery_timer_.start();
+    return true;
+  }
+
+  void onRecoveryTimer(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!recovery_)
+      return;
+    constexpr double kTurnRate = 0.8;   // [rad/s]
+    constexpr double kSpeed = 0.1;      // [m/s]
+    constexpr double kTimeout = 15.0;   // [s]
+    explorer_core::Pose2D pose;
+    std::string error;
+    geometry_msgs::Twist cmd;
+    const bool have_pose = explorer_ros::lookupPose2D(tf_, map_frame_, base_frame_, ros::Time(0), pose, error);
+    if (!have_pose || now() - recovery_started_at_ > kTimeout)
+    {
+      NODELET_WARN("explorer: recovery ended early: %s", have_pose ? "timeout" : error.c_str());
+      endRecovery();
+      return;
+    }
+    const double heading_error = explorer_core::normalizeAngle(escape_.heading - pose.yaw);
+    if (recovery_turning_ && std::abs(heading_error) > 0.1)
+      cmd.angular.z = std::clamp(2.0 * heading_error, -kTurnRate, kTurnRate);
+    else
+    {
+      recovery_turning_ = false;
+      const double moved = std::hypot(pose.x - escape_start_.x, pose.y - escape_start_.y);
+      if (moved >= escape_.distance)
+      {
+        NODELET_INFO("explorer: recovery done at (%.2f, %.2f)", pose.x, pose.y);
+        endRecovery();
+        return;
+      }
+      cmd.linear.x = escape_.reverse ? -kSpeed : kSpeed;
+    }
+    cmd_pub_.publish(cmd);
+  }
+
+  void endRecovery()
+  {
+    cmd_pub_.publish(geometry_msgs::Twist());
+    recovery_timer_.stop();
+    recovery_ = false;
+    ++recoveries_;
   }
 
   void publishBoundary()
@@ -518,7 +617,17 @@ private:
   ros::Subscriber map_sub_, frontier_sub_, stats_sub_, contacts_sub_, clicked_sub_;
   ros::ServiceClient blacklist_client_;
   std::vector<ros::ServiceServer> services_;
-  ros::Timer timer_, status_timer_;
+  ros::Timer timer_, status_timer_, recovery_timer_;
+  ros::Publisher cmd_pub_;
+  double robot_radius_{0.177};
+  bool recovery_enabled_{true};
+  bool recovery_{false};
+  bool recovery_turning_{false};
+  bool recovery_done_for_goal_{false};
+  unsigned recoveries_{0};
+  EscapeMove escape_;
+  explorer_core::Pose2D escape_start_;
+  double recovery_started_at_{0.0};
 };
 
 }  // namespace explorer

@@ -1,0 +1,39 @@
+// Getting out of a tight spot: a short straight move that increases the clearance from obstacles,
+// for a robot stopped too close to them (the planner and controller both refuse to move it).
+// ROS-free.
+#pragma once
+
+#include <optional>
+
+#include <opencv2/core.hpp>
+
+#include "explorer_core/grid.h"
+#include "explorer_core/types.h"
+
+namespace explorer
+{
+/// A straight move along `direction`: forward when it is the robot's heading side, else backwards.
+struct EscapeMove
+{
+  double direction{0.0};  ///< [rad] map frame: where the robot centre moves
+  double distance{0.0};   ///< [m]
+  bool reverse{false};    ///< drive backwards (the direction is behind the robot)
+  double heading{0.0};    ///< [rad] the heading to turn to first (direction, or direction + pi when reversing)
+  double clearance_gain{0.0};  ///< [m] clearance at the end minus clearance now
+};
+
+/**
+ * Tries 16 directions and picks the straight move of at most `distance` [m] that ends with the
+ * largest clearance, among the moves whose clearance never drops below the robot's current
+ * clearance (or below robot_radius, whichever is smaller) on the way. Backing up needs no turn;
+ * a forward move is taken only when it gains clearly more (turning in place near an obstacle is
+ * safe for a round robot, but costs time).
+ *
+ * @param distance_field CV_32F clearance [m] per cell (explorer_core::distanceField), rows as grid rows
+ * @return nullopt when no move gains at least min_gain [m] of clearance
+ */
+std::optional<EscapeMove> planEscape(const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
+                                     const explorer_core::Pose2D& robot, double robot_radius, double distance = 0.3,
+                                     double min_gain = 0.03);
+
+}  // namespace explorer

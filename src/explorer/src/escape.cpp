@@ -1,0 +1,63 @@
+#include "explorer/escape.h"
+
+#include <cmath>
+
+namespace explorer
+{
+namespace
+{
+/// Clearance [m] at a world point; 0 outside the grid.
+double clearanceAt(const cv::Mat& field, const explorer_core::GridGeometry& g, double x, double y)
+{
+  const explorer_core::Cell c = g.worldToCell(x, y);
+  if (!g.contains(c))
+    return 0.0;
+  return field.at<float>(c.y, c.x);
+}
+}  // namespace
+
+std::optional<EscapeMove> planEscape(const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
+                                     const explorer_core::Pose2D& robot, double robot_radius, double distance,
+                                     double min_gain)
+{
+  if (distance_field.type() != CV_32F || distance_field.rows != g.height || distance_field.cols != g.width ||
+      !explorer_core::isFinite(robot) || !(distance > 0.0))
+    return std::nullopt;
+  const double now = clearanceAt(distance_field, g, robot.x, robot.y);
+  const double floor = std::min(now, robot_radius) - 1e-6;
+  const double step = 0.5 * g.resolution;
+  constexpr int kDirections = 16;
+  // A forward move costs a turn: it must beat backing up by this much clearance.
+  constexpr double kTurnPenalty = 0.03;
+  std::optional<EscapeMove> best;
+  double best_score = -1e9;
+  for (int k = 0; k < kDirections; ++k)
+  {
+    const double dir = explorer_core::normalizeAngle(robot.yaw + M_PI + 2.0 * M_PI * k / kDirections);
+    const double c = std::cos(dir), s = std::sin(dir);
+    bool ok = true;
+    for (double d = step; d <= distance + 1e-9 && ok; d += step)
+      ok = clearanceAt(distance_field, g, robot.x + c * d, robot.y + s * d) >= floor;
+    if (!ok)
+      continue;
+    const double gain = clearanceAt(distance_field, g, robot.x + c * distance, robot.y + s * distance) - now;
+    const bool reverse = std::abs(explorer_core::normalizeAngle(dir - robot.yaw)) > M_PI / 2;
+    // Backing straight needs no turn; any other direction needs one, forward or reverse.
+    const bool straight_back = k == 0;
+    const double score = gain - (straight_back ? 0.0 : kTurnPenalty);
+    if (gain >= min_gain && score > best_score)
+    {
+      best_score = score;
+      EscapeMove m;
+      m.direction = dir;
+      m.distance = distance;
+      m.reverse = reverse;
+      m.heading = reverse ? explorer_core::normalizeAngle(dir + M_PI) : dir;
+      m.clearance_gain = gain;
+      best = m;
+    }
+  }
+  return best;
+}
+
+}  // namespace explorer

@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Runs an autonomous exploration in the simulator, headless, and reports on it.
+
+Starts `roslaunch explorer_bringup explore_sim.launch` on the given master port, prints progress
+every few seconds (the share of the world's free area known to be free, from the world file), and
+waits for the launch to end by itself (exploration complete, failed or at max_time). The results
+folder then holds map.pgm/.yaml, coverage.csv, path.csv, summary.yaml, coverage.png, path.png.
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import rosgraph
+import rospy
+import yaml
+from explorer_msgs.msg import ExplorationStatus
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_scripted_mapping import load_truth  # noqa: E402  (one loader of world files for both jobs)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--port", required=True)
+    ap.add_argument("--world", required=True)
+    ap.add_argument("--x", type=float, required=True)
+    ap.add_argument("--y", type=float, required=True)
+    ap.add_argument("--yaw", type=float, default=0.0)
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--speed", default="5.0", help="simulator speed factor")
+    ap.add_argument("--max-time", default="1800", help="[sim s] exploration time limit")
+    ap.add_argument("--timeout", type=float, default=1800.0, help="wall-clock limit [s]")
+    a = ap.parse_args()
+
+    truth, res, _ = load_truth(a.world)
+    world_free_m2 = np.count_nonzero(truth == 0) * res * res
+    log = open(os.path.join(a.results, "roslaunch.log"), "w")
+    launch = subprocess.Popen(
+        ["roslaunch", "-p", a.port, "explorer_bringup", "explore_sim.launch", "world:=" + a.world,
+         "x:=%s" % a.x, "y:=%s" % a.y, "yaw:=%s" % a.yaw, "speed:=" + a.speed, "max_time:=" + a.max_time,
+         "results_dir:=" + a.results],
+        stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
+    try:
+        master = rosgraph.Master("/explorer_demo")
+        deadline = time.time() + 60.0
+        while True:
+            try:
+                if master.hasParam("/use_sim_time"):
+                    break
+            except (OSError, rosgraph.MasterException):
+                pass
+            if launch.poll() is not None or time.time() > deadline:
+                print("[explorer] roslaunch did not come up (log: %s)" % log.name, file=sys.stderr)
+                return 1
+            time.sleep(0.2)
+        rospy.init_node("explorer_demo", anonymous=True, disable_signals=True)
+        latest = {}
+        rospy.Subscriber("/explorer/status", ExplorationStatus, lambda m: latest.update(status=m), queue_size=1)
+        start = time.time()
+        last_print = 0.0
+        while launch.poll() is None:
+            if time.time() - start > a.timeout:
+                print("[explorer] still running after %.0f s of wall time: stopping it" % a.timeout, file=sys.stderr)
+                break
+            s = latest.get("status")
+            if s is not None and time.time() - last_print > 5.0:
+                print("[explorer] sim time %6.0f s: %5.1f %% of the world's free area known, %6.1f m travelled, "
+                      "%u frontiers left" % (s.elapsed_time, 100.0 * s.known_free_area / world_free_m2,
+                                             s.distance_travelled, s.frontiers_left))
+                last_print = time.time()
+            time.sleep(0.2)
+    finally:
+        if launch.poll() is None:
+            os.killpg(os.getpgid(launch.pid), signal.SIGINT)
+            try:
+                launch.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(os.getpgid(launch.pid), signal.SIGKILL)
+    summary_file = os.path.join(a.results, "summary.yaml")
+    if not os.path.exists(summary_file):
+        print("[explorer] no summary was written (log: %s)" % log.name, file=sys.stderr)
+        return 1
+    summary = yaml.safe_load(open(summary_file))
+    print("[explorer] %s after %.0f s: %.1f m2 known free (%.1f %% of the world's free area), %.1f m travelled, "
+          "%d collisions" % (summary["outcome"], summary["sim_time_s"], summary["known_free_m2"],
+                             100.0 * summary["known_free_m2"] / world_free_m2, summary["distance_m"],
+                             summary["collisions"]))
+    print("[explorer] results: %s (map.pgm, map.yaml, coverage.csv, path.csv, summary.yaml, coverage.png, "
+          "path.png, roslaunch.log)" % a.results)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -160,6 +160,7 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   if (!in.frontiers)
     return cmd;  // wait for the first frontiers
   const FrontierGoal* best = nullptr;
+  std::size_t excluded_here = 0;
   for (const auto& f : *in.frontiers)
   {
     bool excluded = false;
@@ -170,11 +171,14 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       best = &f;
       break;  // ranked best first
     }
+    ++excluded_here;
   }
   if (best == nullptr)
   {
+    // Frontiers that failed recently and are still there: not complete. Blacklisted places that
+    // have been explored since (no frontier left there) do not count.
     Outcome o = Outcome::kComplete;
-    if (activeBlacklist(in.now) > 0)
+    if (excluded_here + in.blacklisted_frontiers > 0)
       o = Outcome::kAllBlacklisted;
     else if (!ever_had_frontiers_)
       o = Outcome::kNoFrontiers;

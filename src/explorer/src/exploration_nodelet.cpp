@@ -164,8 +164,11 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<FrontierGoal> goals;
+    blacklisted_frontiers_ = 0;
     for (const auto& f : msg->frontiers)
     {
+      if (f.reachable && f.blacklisted)
+        ++blacklisted_frontiers_;
       if (!f.reachable || f.blacklisted)
         continue;
       const explorer_core::Pose2D vp = explorer_ros::fromRos(f.viewpoint);
@@ -317,6 +320,7 @@ private:
       NODELET_INFO("explorer: exploration started at (%.2f, %.2f)", pose.x, pose.y);
     }
     in.frontiers = frontiers_;
+    in.blacklisted_frontiers = blacklisted_frontiers_;
     in.goal_status = goalStatus();
 
     if (returning_)
@@ -595,6 +599,7 @@ private:
   bool have_map_{false};
   std::optional<std::vector<FrontierGoal>> frontiers_;
   unsigned frontiers_count_{0};
+  std::size_t blacklisted_frontiers_{0};
   std::vector<Point2> boundary_;
   unsigned plans_{0};
   unsigned collisions_{0};

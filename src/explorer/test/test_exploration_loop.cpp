@@ -88,6 +88,27 @@ TEST(ExplorationLoop, EndsWithAllBlacklistedWhenOnlyFailedFrontiersRemain)
   EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
 }
 
+TEST(ExplorationLoop, CompleteWhenTheFailedFrontiersWereExploredAfterAll)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  loop.step(ready(1.0, {kA, kB}, GoalStatus::kBlocked));  // A blacklisted, B sent
+  // B reached; no frontier at all is left, A's included: complete, although A's entry is active.
+  const auto cmd = loop.step(ready(9.0, {}, GoalStatus::kSucceeded, Pose2D{0, 5, 0}));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.activeBlacklist(9.0), 1u);
+  EXPECT_EQ(loop.outcome(), Outcome::kComplete);
+}
+
+TEST(ExplorationLoop, AllBlacklistedWhenTheFrontierNodeHoldsBlacklistedOnes)
+{
+  ExplorationLoop loop{LoopParams{}};
+  LoopInputs in = ready(0.0, {});
+  in.blacklisted_frontiers = 2;
+  EXPECT_TRUE(loop.step(in).finished);
+  EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
+}
+
 TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
 {
   LoopParams p;

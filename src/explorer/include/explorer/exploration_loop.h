@@ -83,6 +83,9 @@ struct LoopInputs
   std::optional<explorer_core::Pose2D> pose;  ///< robot in the map frame
   /// Ranked frontiers (best first), reachable and not blacklisted; nullopt when none arrived yet.
   std::optional<std::vector<FrontierGoal>> frontiers;
+  /// Reachable frontiers left out of `frontiers` because they are blacklisted (by the frontier
+  /// node): when nothing else is left, the exploration ends as all_blacklisted, not complete.
+  std::size_t blacklisted_frontiers{0};
   GoalStatus goal_status{GoalStatus::kNone};
 };
 

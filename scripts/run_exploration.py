@@ -8,19 +8,16 @@ folder then holds map.pgm/.yaml, coverage.csv, path.csv, summary.yaml, coverage.
 """
 import argparse
 import os
-import signal
-import subprocess
 import sys
 import time
 
 import numpy as np
-import rosgraph
 import rospy
 import yaml
 from explorer_msgs.msg import ExplorationStatus
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_scripted_mapping import load_truth  # noqa: E402  (one loader of world files for both jobs)
+from demo_common import join_ros, load_truth, start_launch, stop_launch  # noqa: E402
 
 
 def main():
@@ -38,26 +35,13 @@ def main():
 
     truth, res, _ = load_truth(a.world)
     world_free_m2 = np.count_nonzero(truth == 0) * res * res
-    log = open(os.path.join(a.results, "roslaunch.log"), "w")
-    launch = subprocess.Popen(
-        ["roslaunch", "-p", a.port, "explorer_bringup", "explore_sim.launch", "world:=" + a.world,
-         "x:=%s" % a.x, "y:=%s" % a.y, "yaw:=%s" % a.yaw, "speed:=" + a.speed, "max_time:=" + a.max_time,
-         "results_dir:=" + a.results],
-        stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
+    launch, log = start_launch(a.port, "explore_sim.launch",
+                               ["world:=" + a.world, "x:=%s" % a.x, "y:=%s" % a.y, "yaw:=%s" % a.yaw,
+                                "speed:=" + a.speed, "max_time:=" + a.max_time, "results_dir:=" + a.results],
+                               a.results)
     try:
-        master = rosgraph.Master("/explorer_demo")
-        deadline = time.time() + 60.0
-        while True:
-            try:
-                if master.hasParam("/use_sim_time"):
-                    break
-            except (OSError, rosgraph.MasterException):
-                pass
-            if launch.poll() is not None or time.time() > deadline:
-                print("[explorer] roslaunch did not come up (log: %s)" % log.name, file=sys.stderr)
-                return 1
-            time.sleep(0.2)
-        rospy.init_node("explorer_demo", anonymous=True, disable_signals=True)
+        if not join_ros(launch, log):
+            return 1
         latest = {}
         rospy.Subscriber("/explorer/status", ExplorationStatus, lambda m: latest.update(status=m), queue_size=1)
         start = time.time()
@@ -74,12 +58,7 @@ def main():
                 last_print = time.time()
             time.sleep(0.2)
     finally:
-        if launch.poll() is None:
-            os.killpg(os.getpgid(launch.pid), signal.SIGINT)
-            try:
-                launch.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                os.killpg(os.getpgid(launch.pid), signal.SIGKILL)
+        stop_launch(launch)
     summary_file = os.path.join(a.results, "summary.yaml")
     if not os.path.exists(summary_file):
         print("[explorer] no summary was written (log: %s)" % log.name, file=sys.stderr)

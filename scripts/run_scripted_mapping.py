@@ -7,35 +7,18 @@ done, and writes summary.yaml with the agreement of the map with the world's gro
 """
 import argparse
 import os
-import signal
-import subprocess
 import sys
 import time
 
 import numpy as np
-import rosgraph
 import rospy
 import yaml
 from explorer_msgs.srv import SaveMap
 from nav_msgs.msg import OccupancyGrid
 from std_msgs.msg import Bool
 
-
-def load_truth(world_yaml):
-    """The world as a trinary grid (-1/0/100), row 0 at the origin, as map_server loads it."""
-    meta = yaml.safe_load(open(world_yaml))
-    image = os.path.join(os.path.dirname(world_yaml), meta["image"])
-    import matplotlib.image as mpimg
-    img = mpimg.imread(image)
-    if img.dtype != np.uint8:
-        img = np.round(img * 255).astype(np.uint8)
-    if img.ndim == 3:
-        img = img[..., :3].mean(axis=2)
-    occ = (255.0 - img) / 255.0 if not meta.get("negate", 0) else img / 255.0
-    grid = np.full(occ.shape, -1, dtype=np.int8)
-    grid[occ > meta["occupied_thresh"]] = 100
-    grid[occ < meta["free_thresh"]] = 0
-    return np.flipud(grid), meta["resolution"], meta["origin"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from demo_common import join_ros, load_truth, start_launch, stop_launch  # noqa: E402
 
 
 def agreement(msg, truth, res, origin):
@@ -69,27 +52,13 @@ def main():
     route = yaml.safe_load(open(a.route))["waypoints"]
     x, y = route[0][0], route[0][1]
 
-    log = open(os.path.join(a.results, "roslaunch.log"), "w")
-    launch = subprocess.Popen(
-        ["roslaunch", "-p", a.port, "explorer_bringup", "scripted_mapping.launch", "world:=" + a.world,
-         "route:=" + a.route, "results_dir:=" + a.results, "x:=%s" % x, "y:=%s" % y, "speed:=" + a.speed],
-        stdout=log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
+    launch, log = start_launch(a.port, "scripted_mapping.launch",
+                               ["world:=" + a.world, "route:=" + a.route, "results_dir:=" + a.results,
+                                "x:=%s" % x, "y:=%s" % y, "speed:=" + a.speed], a.results)
     status = 1
     try:
-        # use_sim_time must be on the parameter server before rospy starts, or its clock is wall time.
-        master = rosgraph.Master("/explorer_demo")
-        deadline = time.time() + 60.0
-        while True:
-            try:
-                if master.hasParam("/use_sim_time"):
-                    break
-            except (OSError, rosgraph.MasterException):
-                pass
-            if launch.poll() is not None or time.time() > deadline:
-                print("[explorer] roslaunch did not come up (log: %s)" % log.name, file=sys.stderr)
-                return 1
-            time.sleep(0.2)
-        rospy.init_node("explorer_demo", anonymous=True, disable_signals=True)
+        if not join_ros(launch, log):
+            return 1
         state = {"done": False, "map": None}
         rospy.Subscriber("/driver/done", Bool, lambda m: state.update(done=m.data))
         rospy.Subscriber("/map", OccupancyGrid, lambda m: state.update(map=m), queue_size=1)
@@ -129,11 +98,7 @@ def main():
         print("[explorer] results: %s (map.pgm, map.yaml, summary.yaml, roslaunch.log)" % a.results)
         status = 0 if state["done"] else 1
     finally:
-        os.killpg(os.getpgid(launch.pid), signal.SIGINT)
-        try:
-            launch.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(os.getpgid(launch.pid), signal.SIGKILL)
+        stop_launch(launch)
     return status
 
 

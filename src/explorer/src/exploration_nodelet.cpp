@@ -153,11 +153,9 @@ private:
     }
     map_ = std::move(grid);
     have_map_ = true;
+    coverage_ = measureCoverage(map_, thresholds_);
     if (started_at_ >= 0.0 && !finished_)
-    {
-      const CoverageSample c = measureCoverage(map_, thresholds_);
-      report_.addCoverage(now() - started_at_, c.known_free_m2, c.known_m2);
-    }
+      report_.addCoverage(now() - started_at_, coverage_.known_free_m2, coverage_.known_m2);
   }
 
   void onFrontiers(const explorer_msgs::FrontierArray::ConstPtr& msg)
@@ -436,10 +434,7 @@ private:
     if (have_map_ && !explorer_core::saveMap(map_, results_dir_ + "/map", thresholds_, error))
       NODELET_ERROR("explorer: %s", error.c_str());
     if (have_map_)
-    {
-      const CoverageSample c = measureCoverage(map_, thresholds_);
-      report_.addCoverage(now() - started_at_, c.known_free_m2, c.known_m2);
-    }
+      report_.addCoverage(now() - started_at_, coverage_.known_free_m2, coverage_.known_m2);
     ExplorationReport::Summary s;
     s.outcome = toString(loop_->outcome());
     s.sim_time_s = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
@@ -464,12 +459,8 @@ private:
     s.outcome = toString(loop_->outcome());
     s.goal = goal_;
     s.frontiers_left = frontiers_count_;
-    if (have_map_)
-    {
-      const CoverageSample c = measureCoverage(map_, thresholds_);
-      s.known_area = c.known_m2;
-      s.known_free_area = c.known_free_m2;
-    }
+    s.known_area = coverage_.known_m2;
+    s.known_free_area = coverage_.known_free_m2;
     s.distance_travelled = report_.distance();
     s.elapsed_time = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
     s.replans = plans_ > loop_->goalsSent() ? plans_ - loop_->goalsSent() : 0;
@@ -597,6 +588,7 @@ private:
   explorer_core::OccupancyThresholds thresholds_;
   explorer_core::OccupancyGrid map_;
   bool have_map_{false};
+  CoverageSample coverage_;  ///< of map_, measured once per map
   std::optional<std::vector<FrontierGoal>> frontiers_;
   unsigned frontiers_count_{0};
   std::size_t blacklisted_frontiers_{0};

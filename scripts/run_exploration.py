@@ -8,6 +8,7 @@ folder then holds map.pgm/.yaml, coverage.csv, path.csv, summary.yaml, coverage.
 """
 import argparse
 import os
+import signal
 import sys
 import time
 
@@ -35,6 +36,8 @@ def main():
 
     truth, res, _ = load_truth(a.world)
     world_free_m2 = np.count_nonzero(truth == 0) * res * res
+    # A SIGTERM (timeout, kill) must still stop the launch in the finally below.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     launch, log = start_launch(a.port, "explore_sim.launch",
                                ["world:=" + a.world, "x:=%s" % a.x, "y:=%s" % a.y, "yaw:=%s" % a.yaw,
                                 "speed:=" + a.speed, "max_time:=" + a.max_time, "results_dir:=" + a.results],

@@ -7,6 +7,7 @@ done, and writes summary.yaml with the agreement of the map with the world's gro
 """
 import argparse
 import os
+import signal
 import sys
 import time
 
@@ -52,6 +53,8 @@ def main():
     route = yaml.safe_load(open(a.route))["waypoints"]
     x, y = route[0][0], route[0][1]
 
+    # A SIGTERM (timeout, kill) must still stop the launch in the finally below.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     launch, log = start_launch(a.port, "scripted_mapping.launch",
                                ["world:=" + a.world, "route:=" + a.route, "results_dir:=" + a.results,
                                 "x:=%s" % x, "y:=%s" % y, "speed:=" + a.speed], a.results)

@@ -48,3 +48,10 @@ odom_linear_scale_error: 0.0 # relative
 odom_yaw_drift: 0.0          # [rad/m]
 seed: 1
 parallel_scan: true          # ray casting in a second thread, pipelined with the physics steps
+
+# Fault injection for robustness tests (sim time; start < 0: never): the sensor falls silent for
+# the duration, as a stalled driver would; the robot itself keeps moving.
+lidar_outage_start: -1.0     # [s]
+lidar_outage_duration: 0.0   # [s]
+odom_outage_start: -1.0      # [s]
+odom_outage_duration: 0.0    # [s]

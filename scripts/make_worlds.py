@@ -199,10 +199,34 @@ def hall():
     return w, "Hall: large open hall with pillars, 40 tables and 60 pieces of small clutter (40 x 30 m)."
 
 
+def annex():
+    """10 x 7 m for the robustness tests: a main room with small clutter, a room seen only through
+    a slit too narrow for the robot (its frontier is unreachable) and a closed room."""
+    w = World("annex", 10.0, 7.0)
+    w.outline(0, 0, 10, 7)
+    w.vwall(6.0, 0, 7, doors=[(1.5, 0.25)])   # main room | slit room: a 0.25 m slit
+    w.hwall(3.5, 6.0, 10.0)                   # slit room | closed room: no door at all
+    w.block(1.5, 2.0, 2.5, 2.8)               # a table
+    # Two pieces of clutter 0.42 m apart: the clutter test starts between them, inside the
+    # inflated zone (clearance 0.21 m < robot radius + safety margin).
+    w.block(3.60, 5.00, 3.80, 5.20)
+    w.block(4.22, 5.00, 4.42, 5.20)
+    rng = random.Random(11)
+    placed = 0
+    while placed < 14:  # more small clutter (0.08-0.2 m) round them, away from the pair
+        x, y = rng.uniform(2.8, 5.4), rng.uniform(3.9, 6.6)
+        if abs(x - 4.0) < 0.7 and abs(y - 5.1) < 0.5:
+            continue
+        s = rng.uniform(0.08, 0.2)
+        w.block(x, y, x + s, y + s)
+        placed += 1
+    return w, "Annex: main room with small clutter, a room behind a 0.25 m slit, a closed room (10 x 7 m)."
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "maps")
     os.makedirs(out, exist_ok=True)
-    for make in (office, apartment, maze, hall):
+    for make in (office, apartment, maze, hall, annex):
         world, description = make()
         world.write(out, description)
         print("wrote %s (%d x %d cells)" % (world.name, world.w, world.h))

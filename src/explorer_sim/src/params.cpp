@@ -84,6 +84,14 @@ std::string SimulatorParams::validate() const
     return bad("odom_linear_scale_error", odom_linear_scale_error, "must be in (-0.5, 0.5)");
   if (!finite(odom_yaw_drift))
     return bad("odom_yaw_drift", odom_yaw_drift, "must be finite");
+  if (!finite(lidar_outage_start) || !(lidar_outage_duration >= 0.0 && finite(lidar_outage_duration)))
+    return bad("lidar_outage_start/duration", std::to_string(lidar_outage_start) + ", " +
+                                                  std::to_string(lidar_outage_duration),
+               "must be finite, duration >= 0 (start < 0: no outage)");
+  if (!finite(odom_outage_start) || !(odom_outage_duration >= 0.0 && finite(odom_outage_duration)))
+    return bad("odom_outage_start/duration", std::to_string(odom_outage_start) + ", " +
+                                                 std::to_string(odom_outage_duration),
+               "must be finite, duration >= 0 (start < 0: no outage)");
   return {};
 }
 

@@ -183,6 +183,12 @@ StepOutputs Simulator::step()
   out.odom = odom_schedule_.due(time_ns_);
   out.clock = clock_schedule_.due(time_ns_);
   out.scan = scan_schedule_.due(time_ns_);
+  // Injected faults: the sensor's messages are not due while it is silent.
+  const auto silent = [this](double start, double duration) {
+    return start >= 0.0 && time() >= start && time() < start + duration;
+  };
+  out.scan = out.scan && !silent(params_.lidar_outage_start, params_.lidar_outage_duration);
+  out.odom = out.odom && !silent(params_.odom_outage_start, params_.odom_outage_duration);
   if (out.scan)
   {
     scan_pose_ = laserPose();

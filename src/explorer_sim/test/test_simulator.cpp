@@ -81,6 +81,36 @@ TEST(Simulator, OutputsAtTheirRates)
   EXPECT_NEAR(scans, 300, 1);
 }
 
+TEST(Simulator, InjectedOutagesSilenceTheirSensorOnly)
+{
+  SimulatorParams p = params();
+  p.lidar_outage_start = 2.0;
+  p.lidar_outage_duration = 3.0;
+  p.odom_outage_start = 6.0;
+  p.odom_outage_duration = 1.0;
+  Simulator sim(p, box());
+  int scans_in = 0, scans_out = 0, odoms_in = 0, odoms_out = 0;
+  for (int i = 0; i < 1000; ++i)  // 10 s
+  {
+    sim.setCommand(0.1, 0.0);
+    const auto out = sim.step();
+    const double t = sim.time();
+    const bool lidar_silent = t >= 2.0 && t < 5.0;
+    const bool odom_silent = t >= 6.0 && t < 7.0;
+    (lidar_silent ? scans_in : scans_out) += out.scan;
+    (odom_silent ? odoms_in : odoms_out) += out.odom;
+  }
+  EXPECT_EQ(scans_in, 0);
+  EXPECT_EQ(scans_out, 70);
+  EXPECT_EQ(odoms_in, 0);
+  EXPECT_EQ(odoms_out, 450);
+  // The robot kept driving through both outages.
+  EXPECT_GT(sim.pose().x, 1.8);
+
+  p.lidar_outage_duration = -1.0;
+  EXPECT_NE(p.validate().find("lidar_outage"), std::string::npos);
+}
+
 TEST(Simulator, WatchdogStopsTheRobot)
 {
   Simulator sim(params(), box());

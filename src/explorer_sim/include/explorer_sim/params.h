@@ -71,6 +71,13 @@ struct SimulatorParams
   int seed{1};  ///< seed of the laser and odometry noise
   bool parallel_scan{true};  ///< cast a scan's rays in a second thread, pipelined with the physics
 
+  // Fault injection, for robustness tests: windows of sim time [start, start + duration) during
+  // which a sensor falls silent, as a driver that stalls or a loose cable would. start < 0: never.
+  double lidar_outage_start{-1.0};     ///< [s] no scan is published from here ...
+  double lidar_outage_duration{0.0};   ///< [s] ... for this long
+  double odom_outage_start{-1.0};      ///< [s] no odometry, ground truth or odom tf from here ...
+  double odom_outage_duration{0.0};    ///< [s] ... for this long (the robot itself keeps moving)
+
   /// Empty when valid, otherwise "name = value: why" for the first bad field. `world` is not
   /// checked here (the loader names a missing or bad file).
   std::string validate() const;
@@ -132,6 +139,10 @@ void readParams(Get&& get, SimulatorParams& p)
   get("odom_yaw_drift", p.odom_yaw_drift);
   get("seed", p.seed);
   get("parallel_scan", p.parallel_scan);
+  get("lidar_outage_start", p.lidar_outage_start);
+  get("lidar_outage_duration", p.lidar_outage_duration);
+  get("odom_outage_start", p.odom_outage_start);
+  get("odom_outage_duration", p.odom_outage_duration);
 }
 
 }  // namespace explorer_sim

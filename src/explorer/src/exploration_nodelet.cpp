@@ -334,7 +334,7 @@ private:
 
     if (recovery_)
       return;  // the recovery timer drives; the loop resumes when it is done
-    if (recovery_enabled_ && in.pose && needsRecovery(in.goal_status) && !recovery_done_for_goal_)
+    if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && needsRecovery(in.goal_status, *in.pose))
     {
       recovery_done_for_goal_ = true;
       if (startRecovery(*in.pose))
@@ -482,13 +482,28 @@ private:
   // --- recovery: out of a tight spot ---------------------------------------------------------
 
   /// A goal that ended with the robot stopped against an obstacle (controller blocked, or a start
-  /// the planner refuses) first gets a short escape move, then the loop takes the failure.
-  bool needsRecovery(GoalStatus status)
+  /// the planner refuses), or the second goal in a row that the planner found no path to from the
+  /// same spot (the robot is wedged where no Dubins path leaves, e.g. between a desk and a wall),
+  /// first gets a short escape move, then the loop takes the failure.
+  bool needsRecovery(GoalStatus status, const explorer_core::Pose2D& pose)
   {
+    if (status == GoalStatus::kSucceeded || status == GoalStatus::kBlocked)
+      no_solution_streak_ = 0;
     if (status == GoalStatus::kBlocked)
       return true;
-    return status == GoalStatus::kPlanFailed && goal_active_ &&
-           move_base_->getState().getText().find("START_INVALID") != std::string::npos;
+    if (status != GoalStatus::kPlanFailed || !goal_active_)
+      return false;
+    const std::string text = move_base_->getState().getText();
+    if (text.find("START_INVALID") != std::string::npos)
+      return true;
+    if (text.find("NO_SOLUTION") == std::string::npos)
+      return false;
+    constexpr double kSameSpot = 0.3;  // [m]
+    const bool same_spot = no_solution_streak_ > 0 &&
+                           std::hypot(pose.x - no_solution_at_.x, pose.y - no_solution_at_.y) <= kSameSpot;
+    no_solution_streak_ = same_spot ? no_solution_streak_ + 1 : 1;
+    no_solution_at_ = pose;
+    return no_solution_streak_ >= 2;
   }
 
   bool startRecovery(const explorer_core::Pose2D& pose)
@@ -497,7 +512,10 @@ private:
       return false;
     const cv::Mat field = explorer_core::distanceField(explorer_core::obstacleMask(map_, thresholds_),
                                                        map_.geometry.resolution);
-    const auto move = planEscape(field, map_.geometry, pose, robot_radius_);
+    // A short move first; when none gains clearance (a pocket), a longer one.
+    auto move = planEscape(field, map_.geometry, pose, robot_radius_, 0.3);
+    if (!move)
+      move = planEscape(field, map_.geometry, pose, robot_radius_, 0.6);
     if (!move)
     {
       NODELET_WARN("explorer: stuck at (%.2f, %.2f) and no escape move gains clearance", pose.x, pose.y);
@@ -621,6 +639,8 @@ private:
   bool recovery_{false};
   bool recovery_turning_{false};
   bool recovery_done_for_goal_{false};
+  unsigned no_solution_streak_{0};       ///< goals in a row without a path from about the same spot
+  explorer_core::Pose2D no_solution_at_;  ///< where the last of them failed
   unsigned recoveries_{0};
   EscapeMove escape_;
   explorer_core::Pose2D escape_start_;

@@ -14,6 +14,7 @@ rewire_factor: 1.1           # RRT* k-nearest rewiring factor (>= 1)
 max_iterations: 1000         # RRT* stops at max_iterations ...
 time_budget: 0.5             # [s] ... or at the time budget, whichever first
 early_stop_ratio: 0.02       # stop once the cost is within 2% of the Dubins lower bound (0: never)
+improve_iterations: 0        # once the goal is reached, stop after this many more iterations (0: off)
 seed: 1                      # RNG seed (reproducible queries)
 guide_bias: 0.5              # half the samples near the grid shortest path, heading along it (doors)
 start_headings: 8            # tree roots at 8 headings on the start (the robot turns in place first)

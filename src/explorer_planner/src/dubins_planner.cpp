@@ -830,6 +830,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   std::vector<std::pair<Checkpoint, std::vector<Pose2D>>> snaps;
   std::size_t next_iter = 0, next_time = 0;
   double last_checked_cost = std::numeric_limits<double>::quiet_NaN();
+  long solved_at_iteration = -1;
   const ob::PlannerTerminationCondition ptc([&] {
     const unsigned it = planner->numIterations();
     const double t = elapsed();
@@ -848,6 +849,13 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     }
     if (static_cast<int>(it) >= max_iter || t >= rrt_budget)
       return true;
+    if (P.improve_iterations > 0 && planner->solved())
+    {
+      if (solved_at_iteration < 0)
+        solved_at_iteration = it;
+      if (static_cast<long>(it) - solved_at_iteration >= P.improve_iterations)
+        return true;
+    }
     // Early stop: when the tree's best path improves, vertex reduction alone (cheap) may already
     // bring it within early_stop_ratio of the Dubins lower bound; RRT*'s own cost rarely gets there.
     if (early > 0.0 && planner->solved() && planner->bestCost().value() != last_checked_cost)

@@ -88,6 +88,8 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "rewire_factor", rewire_factor, "must be >= 1 (RRT* asymptotic optimality)");
   if (max_iterations < 1)
     return refuse(why, "max_iterations", max_iterations, "must be >= 1");
+  if (improve_iterations < 0)
+    return refuse(why, "improve_iterations", improve_iterations, "must be >= 0 (0: off)");
   if (!positive(time_budget))
     return refuse(why, "time_budget", time_budget, "must be > 0");
   if (!nonNegative(early_stop_ratio))

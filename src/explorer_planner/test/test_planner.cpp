@@ -461,6 +461,44 @@ TEST(DubinsPlanner, EarlyStopNearLowerBound)
   EXPECT_LE(r.stats.final_length, 1.05 * r.stats.lower_bound + 1e-9);
 }
 
+TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
+{
+  // Around a wall, where the Dubins lower bound (the straight line) is far below any path: early
+  // stopping by ratio never triggers, so without improve_iterations the planner runs to the limit.
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  PlannerParams p = testParams(3);
+  p.early_stop_ratio = 0.0;
+  p.max_iterations = 3000;
+  PlanRequest req;
+  req.start = {2.0, 1.0, 0.0};
+  req.goal = {6.0, 1.0, 0.0};
+  req.use_goal_heading = false;
+  DubinsPlanner full(p);
+  full.setMap(grid);
+  const PlanResult a = full.plan(req);
+  ASSERT_EQ(a.status, PlanStatus::kSuccess);
+  EXPECT_EQ(a.stats.iterations, 3000u);
+
+  p.improve_iterations = 300;
+  DubinsPlanner quick(p);
+  quick.setMap(grid);
+  const PlanResult b = quick.plan(req);
+  ASSERT_EQ(b.status, PlanStatus::kSuccess);
+  expectDrivable(quick, b, 3);
+  EXPECT_LT(b.stats.iterations, 3000u);
+  EXPECT_GE(b.stats.iterations, 300u);
+  // Same seed, same tree up to the first solution: the first solution came at most
+  // iterations - 300 iterations in, and the path is no worse than 10 % above the full run's.
+  EXPECT_LE(b.stats.final_length, 1.10 * a.stats.final_length);
+
+  p.improve_iterations = -1;
+  std::string why;
+  EXPECT_FALSE(p.validate(&why));
+  EXPECT_NE(why.find("improve_iterations"), std::string::npos) << why;
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

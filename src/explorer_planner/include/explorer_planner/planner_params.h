@@ -42,6 +42,10 @@ struct PlannerParams
   /// Stop as soon as the tree's cost is within this fraction of the Dubins lower bound (0.02 = 2%);
   /// 0 disables early stopping.
   double early_stop_ratio{0.02};
+  /// Once a path to the goal exists, stop after this many more iterations (0: never stop early
+  /// this way). With a high max_iterations, hard queries keep searching while easy ones do not
+  /// spend the whole budget polishing a path that RRT* will barely shorten.
+  int improve_iterations{0};
   int seed{1};                     ///< RNG seed; the same request with the same seed gives the same tree
 
   // Post-processing.
@@ -85,6 +89,7 @@ void readParams(PlannerParams& p, Get&& get)
   get("rewire_factor", p.rewire_factor);
   get("max_iterations", p.max_iterations);
   get("time_budget", p.time_budget);
+  get("improve_iterations", p.improve_iterations);
   get("early_stop_ratio", p.early_stop_ratio);
   get("seed", p.seed);
   get("shortcut_attempts", p.shortcut_attempts);

@@ -88,6 +88,8 @@ bool LoopParams::validate(std::string* why) const
     s << "max_time " << max_time << " must be >= 0 (0 = no limit)";
   else if (max_consecutive_failures < 1)
     s << "max_consecutive_failures " << max_consecutive_failures << " must be >= 1";
+  else if (!(exhausted_radius >= 0.0))
+    s << "exhausted_radius " << exhausted_radius << " must be >= 0 (0: off)";
   if (why)
     *why = s.str();
   return s.str().empty();
@@ -154,6 +156,14 @@ bool ExplorationLoop::frontierStillThere(const std::vector<FrontierGoal>& fronti
   return false;
 }
 
+bool ExplorationLoop::exhausted(const explorer_core::Pose2D& viewpoint) const
+{
+  for (const auto& r : reached_)
+    if (distance(r, viewpoint) <= params_.exhausted_radius)
+      return true;
+  return false;
+}
+
 LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
 {
   state_ = LoopState::kSelecting;
@@ -161,8 +171,14 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     return cmd;  // wait for the first frontiers
   const FrontierGoal* best = nullptr;
   std::size_t excluded_here = 0;
+  exhausted_frontiers_ = 0;
   for (const auto& f : *in.frontiers)
   {
+    if (exhausted(f.viewpoint))
+    {
+      ++exhausted_frontiers_;
+      continue;  // seen from there already: neither a goal nor a reason not to complete
+    }
     bool excluded = false;
     for (const auto& b : blacklist_)
       excluded = excluded || (b.until > in.now && distance(b.where, f.viewpoint) <= params_.blacklist_radius);
@@ -176,7 +192,9 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   if (best == nullptr)
   {
     // Frontiers that failed recently and are still there: not complete. Blacklisted places that
-    // have been explored since (no frontier left there) do not count.
+    // have been explored since (no frontier left there) do not count, nor exhausted ones.
+    if (exhausted_frontiers_ > 0 && !ever_had_frontiers_)
+      ever_had_frontiers_ = true;
     Outcome o = Outcome::kComplete;
     if (excluded_here + in.blacklisted_frontiers > 0)
       o = Outcome::kAllBlacklisted;
@@ -246,6 +264,8 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
     case GoalStatus::kSucceeded:
       consecutive_failures_ = 0;
       cmd.clear_blacklist_near = goal_;
+      if (params_.exhausted_radius > 0.0)
+        reached_.push_back(*goal_);
       {
         const auto reached = *goal_;
         blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(),

@@ -108,6 +108,7 @@ private:
     pnh.param("min_switch_interval", p.min_switch_interval, p.min_switch_interval);
     pnh.param("max_time", p.max_time, p.max_time);
     pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
+    pnh.param("exhausted_radius", p.exhausted_radius, p.exhausted_radius);
     pnh.param("rate", rate_, 2.0);
     pnh.param("autostart", autostart_, true);
     pnh.param("return_to_start", return_to_start_, false);

@@ -241,6 +241,31 @@ TEST(ExplorationLoop, KeepsItsGoalWhenThePoseIsBrieflyMissing)
   EXPECT_TRUE(loop.goal());
 }
 
+TEST(ExplorationLoop, AFrontierStillThereAtAReachedViewpointIsExhausted)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  // A reached; its frontier (a slot seen at a grazing angle) is still reported 0.2 m away.
+  const FrontierGoal a_again{Pose2D{3.2, 0, 0}, 0.5};
+  auto cmd = loop.step(ready(5.0, {a_again, kB}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0) << "went back to the exhausted frontier";
+  EXPECT_EQ(loop.exhaustedFrontiers(), 1u);
+  // B reached too; only the exhausted one is left: complete, not all_blacklisted.
+  cmd = loop.step(ready(9.0, {a_again}, GoalStatus::kSucceeded, Pose2D{0, 5, 0}));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.outcome(), Outcome::kComplete);
+
+  // Off: the same frontier is taken again.
+  LoopParams off;
+  off.exhausted_radius = 0.0;
+  ExplorationLoop plain{off};
+  plain.step(ready(0.0, {kA, kB}));
+  cmd = plain.step(ready(5.0, {a_again, kB}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.2);
+}
+
 TEST(LoopParams, ValidationNamesTheValue)
 {
   LoopParams p;

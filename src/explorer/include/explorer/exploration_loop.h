@@ -71,6 +71,11 @@ struct LoopParams
   double min_switch_interval{5.0};     ///< [s] between voluntary goal switches
   double max_time{0.0};                ///< [s] of exploration; 0 = no limit
   int max_consecutive_failures{12};    ///< then end with the last failure's outcome
+  /// [m] A frontier whose viewpoint lies this close to a goal the robot already reached is
+  /// exhausted: the robot stood there and the sensor saw what it can from there (a slot behind a
+  /// desk seen at a grazing angle stays a frontier for ever). It is never selected again, and does
+  /// not keep the exploration from completing. 0: off.
+  double exhausted_radius{0.5};
 
   bool validate(std::string* why) const;
 };
@@ -123,6 +128,8 @@ public:
   unsigned failures() const { return failures_; }
   unsigned goalsSent() const { return goals_sent_; }
   unsigned switches() const { return switches_; }
+  /// Frontiers left out of the last selection because their viewpoint was already reached.
+  std::size_t exhaustedFrontiers() const { return exhausted_frontiers_; }
   /// Blacklist entries the loop made that have not expired at `now`.
   std::size_t activeBlacklist(double now) const;
 
@@ -136,6 +143,7 @@ private:
   LoopCommand selectGoal(const LoopInputs& in, LoopCommand cmd);
   LoopCommand failGoal(const LoopInputs& in, Outcome why);
   bool frontierStillThere(const std::vector<FrontierGoal>& frontiers) const;
+  bool exhausted(const explorer_core::Pose2D& viewpoint) const;
   void finish(LoopState s, Outcome o, LoopCommand& cmd);
 
   LoopParams params_;
@@ -156,6 +164,8 @@ private:
   unsigned switches_{0};
   bool ever_had_frontiers_{false};
   std::vector<Blacklisted> blacklist_;
+  std::vector<explorer_core::Pose2D> reached_;  ///< goals reached (succeeded)
+  std::size_t exhausted_frontiers_{0};
 };
 
 }  // namespace explorer

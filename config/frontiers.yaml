@@ -8,11 +8,11 @@ occupied_min: 65
 
 # Detection: obstacles dilated by robot_radius + inflation_margin; a free cell with an unknown
 # neighbour (4 or 8) outside the dilated obstacles is a frontier cell.
-inflation_margin: 0.05       # [m]
+inflation_margin: 0.10       # [m] = the planner's safety_margin: every viewpoint is a valid goal for it
 neighbourhood: 8
 
 # Clustering (8-connected) and viewpoints.
-min_frontier_length: 0.3     # [m] shorter clusters are noise
+min_frontier_length: 0.5     # [m] shorter clusters are noise, or slots the robot cannot see into (explore_lite: 0.75)
 max_frontier_extent: 3.0     # [m] longer clusters are split into several goals
 viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the median cell
 

@@ -6,7 +6,7 @@ free_max: 25                 # occupancy <= free_max is free (SLAM maps publish 
 occupied_min: 65             # occupancy >= occupied_min is an obstacle
 unknown_policy: free         # free | forbidden | near_start
 unknown_start_radius: 0.5    # [m] near_start: unknown allowed this close to the start
-start_escape_radius: 0.3     # [m] clearance relaxed to the start's own within this radius of the start
+start_escape_radius: 1.0     # [m] clearance relaxed to the start's own within this radius of the start (out of a slot beside a desk)
 goal_tolerance: 0.1          # [m] goal position tolerance
 goal_bias: 0.05              # RRT* goal sampling probability
 range: 3.0                   # [m] RRT* maximum extension (long edges cross rooms; checks skip open space)
@@ -20,3 +20,4 @@ guide_bias: 0.5              # half the samples near the grid shortest path, hea
 start_headings: 8            # tree roots at 8 headings on the start (the robot turns in place first)
 shortcut_attempts: 150       # random Dubins shortcuts after vertex reduction
 path_spacing: 0.05           # [m] spacing of the published poses
+controller_patience: 10.0    # [s] the controller may stand still on stale sensors this long before the goal is aborted

@@ -15,4 +15,22 @@ endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
+
+  # Whole-system rostests: explorations in the simulator, watched from the outside.
+  find_package(rostest REQUIRED)
+  foreach(dep explorer_core explorer_msgs roscpp std_msgs)
+    find_package(${dep} REQUIRED)
+    list(APPEND test_include_dirs ${${dep}_INCLUDE_DIRS})
+    list(APPEND test_libraries ${${dep}_LIBRARIES})
+  endforeach()
+  find_package(yaml-cpp REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_test_exploration test/explore_office.test test/test_exploration.cpp)
+  foreach(test explore_maze annex_unreachable annex_start_at_wall annex_clutter annex_sensor_outages
+               willow_clutter)
+    add_rostest(test/${test}.test DEPENDENCIES ${PROJECT_NAME}_test_exploration)
+  endforeach()
+  target_include_directories(${PROJECT_NAME}_test_exploration SYSTEM PRIVATE ${test_include_dirs})
+  target_link_libraries(${PROJECT_NAME}_test_exploration ${test_libraries} yaml-cpp)
+  target_compile_options(${PROJECT_NAME}_test_exploration PRIVATE -Wall -Wextra)
+  add_dependencies(${PROJECT_NAME}_test_exploration ${explorer_msgs_EXPORTED_TARGETS})
 endif()

@@ -20,5 +20,12 @@
   <exec_depend>nodelet</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <test_depend>explorer_core</test_depend>
+  <test_depend>explorer_msgs</test_depend>
+  <test_depend>libopencv-dev</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>roscpp</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>yaml-cpp</test_depend>
 </package>

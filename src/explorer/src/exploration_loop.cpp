@@ -90,6 +90,8 @@ bool LoopParams::validate(std::string* why) const
     s << "max_consecutive_failures " << max_consecutive_failures << " must be >= 1";
   else if (!(exhausted_radius >= 0.0))
     s << "exhausted_radius " << exhausted_radius << " must be >= 0 (0: off)";
+  else if (blacklist_retries < 0)
+    s << "blacklist_retries " << blacklist_retries << " must be >= 0";
   if (why)
     *why = s.str();
   return s.str().empty();
@@ -197,7 +199,20 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       ever_had_frontiers_ = true;
     Outcome o = Outcome::kComplete;
     if (excluded_here + in.blacklisted_frontiers > 0)
+    {
+      constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
+      if (in.now < retry_wait_until_)
+        return cmd;
+      if (blacklist_clears_ < params_.blacklist_retries)
+      {
+        ++blacklist_clears_;
+        blacklist_.clear();
+        cmd.clear_blacklist_all = true;
+        retry_wait_until_ = in.now + kFreshFrontiersWait;
+        return cmd;
+      }
       o = Outcome::kAllBlacklisted;
+    }
     else if (!ever_had_frontiers_)
       o = Outcome::kNoFrontiers;
     finish(LoopState::kComplete, o, cmd);

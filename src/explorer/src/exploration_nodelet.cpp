@@ -109,6 +109,7 @@ private:
     pnh.param("max_time", p.max_time, p.max_time);
     pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
     pnh.param("exhausted_radius", p.exhausted_radius, p.exhausted_radius);
+    pnh.param("blacklist_retries", p.blacklist_retries, p.blacklist_retries);
     pnh.param("rate", rate_, 2.0);
     pnh.param("autostart", autostart_, true);
     pnh.param("return_to_start", return_to_start_, false);
@@ -386,6 +387,15 @@ private:
       srv.request.radius = loop_params_.blacklist_radius;
       srv.request.clear = true;
       blacklist_client_.call(srv);
+    }
+    if (cmd.clear_blacklist_all)
+    {
+      explorer_msgs::BlacklistGoal srv;
+      srv.request.radius = 0.0;  // everything
+      srv.request.clear = true;
+      NODELET_WARN("explorer: only blacklisted frontiers are left: trying them again");
+      if (!blacklist_client_.call(srv) || !srv.response.success)
+        NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist");
     }
     if (cmd.send_goal)
       sendGoal(*cmd.send_goal);

@@ -78,11 +78,25 @@ TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
   EXPECT_EQ(loop.activeBlacklist(1.0 + LoopParams{}.blacklist_duration + 1.0), 0u);
 }
 
-TEST(ExplorationLoop, EndsWithAllBlacklistedWhenOnlyFailedFrontiersRemain)
+TEST(ExplorationLoop, OnlyFailedFrontiersLeftAreRetriedThenAllBlacklisted)
 {
-  ExplorationLoop loop{LoopParams{}};
+  LoopParams p;
+  p.blacklist_retries = 1;
+  ExplorationLoop loop{p};
   loop.step(ready(0.0, {kA}));
-  const auto cmd = loop.step(ready(1.0, {kA}, GoalStatus::kBlocked));
+  auto cmd = loop.step(ready(1.0, {kA}, GoalStatus::kBlocked));
+  // Only A is left and it just failed: the blacklist is cleared everywhere, A tried again.
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_TRUE(cmd.clear_blacklist_all);
+  EXPECT_EQ(loop.activeBlacklist(1.0), 0u);
+  cmd = loop.step(ready(1.5, {kA}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.0);
+  // It fails again; the retry is used up: once the frontiers had time to refresh, the end.
+  cmd = loop.step(ready(2.0, {kA}, GoalStatus::kBlocked));
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_FALSE(cmd.clear_blacklist_all);
+  cmd = loop.step(ready(5.0, {kA}));
   EXPECT_TRUE(cmd.finished);
   EXPECT_EQ(loop.state(), LoopState::kComplete);
   EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
@@ -102,7 +116,9 @@ TEST(ExplorationLoop, CompleteWhenTheFailedFrontiersWereExploredAfterAll)
 
 TEST(ExplorationLoop, AllBlacklistedWhenTheFrontierNodeHoldsBlacklistedOnes)
 {
-  ExplorationLoop loop{LoopParams{}};
+  LoopParams p;
+  p.blacklist_retries = 0;
+  ExplorationLoop loop{p};
   LoopInputs in = ready(0.0, {});
   in.blacklisted_frontiers = 2;
   EXPECT_TRUE(loop.step(in).finished);

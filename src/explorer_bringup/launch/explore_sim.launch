@@ -19,6 +19,8 @@
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
   <arg name="max_time" default="1800" doc="[sim s] exploration time limit (0: none)"/>
   <arg name="seed" default="1"/>
+  <arg name="return_to_start" default="false" doc="drive back to the start pose once exploration is complete"/>
+  <arg name="end_on_done" default="true" doc="false: keep running after the results are written (for tests)"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
@@ -51,6 +53,8 @@
     <arg name="max_time" value="$(arg max_time)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="contact_count" value="/sim/contact_count"/>
+    <arg name="end_on_done" value="$(arg end_on_done)"/>
+    <arg name="return_to_start" value="$(arg return_to_start)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>

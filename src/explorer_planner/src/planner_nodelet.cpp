@@ -53,6 +53,9 @@ struct NodeParams
   int max_replan_failures{3};    ///< consecutive failed replans before the goal is aborted
   bool publish_tree{true};
   double tf_timeout{0.1};        ///< [s] for the robot pose lookup
+  /// [s] the controller may report FAILED (stale odometry or scan: a driver hiccup, a loaded
+  /// machine) this long, standing still, before the goal is aborted; 0: abort at once.
+  double controller_patience{10.0};
 
   bool validate(std::string* why) const
   {
@@ -62,6 +65,8 @@ struct NodeParams
       return (*why = "max_replan_failures = " + std::to_string(max_replan_failures) + ": must be >= 0"), false;
     if (!(tf_timeout >= 0.0 && tf_timeout <= 5.0))
       return (*why = "tf_timeout = " + std::to_string(tf_timeout) + ": must be in [0, 5] s"), false;
+    if (!(controller_patience >= 0.0 && std::isfinite(controller_patience)))
+      return (*why = "controller_patience = " + std::to_string(controller_patience) + ": must be >= 0 s"), false;
     return true;
   }
 };
@@ -92,6 +97,7 @@ private:
     pnh.param("max_replan_failures", node_.max_replan_failures, node_.max_replan_failures);
     pnh.param("publish_tree", node_.publish_tree, node_.publish_tree);
     pnh.param("tf_timeout", node_.tf_timeout, node_.tf_timeout);
+    pnh.param("controller_patience", node_.controller_patience, node_.controller_patience);
     std::string why;
     if (!params.validate(&why) || !node_.validate(&why))
     {
@@ -231,11 +237,23 @@ private:
         finish(Outcome::kAborted, "CONTROLLER_BLOCKED: " + msg->message);
         break;
       case explorer_msgs::ControllerStatus::FAILED:
-        finish(Outcome::kAborted, "CONTROLLER_FAILED: " + msg->message);
-        break;
+      {
+        // The controller stands still while its inputs are stale; give them time to come back.
+        const ros::Time now = ros::Time::now();
+        if (controller_failed_since_.isZero())
+        {
+          controller_failed_since_ = now;
+          NODELET_WARN("planner: controller stopped (%s); waiting up to %.1f s", msg->message.c_str(),
+                       node_.controller_patience);
+        }
+        if ((now - controller_failed_since_).toSec() >= node_.controller_patience)
+          finish(Outcome::kAborted, "CONTROLLER_FAILED: " + msg->message);
+        return;
+      }
       default:
         break;
     }
+    controller_failed_since_ = ros::Time();
   }
 
   bool onPlanService(explorer_msgs::PlanPath::Request& req, explorer_msgs::PlanPath::Response& res)
@@ -294,6 +312,7 @@ private:
   {
     goal_ = goal;
     active_ = true;
+    controller_failed_since_ = ros::Time();
     replan_failures_ = 0;
     explorer_core::Pose2D robot;
     std::string error;
@@ -498,6 +517,7 @@ private:
   std::vector<explorer_core::Pose2D> path_;
   std::size_t progress_{0};
   ros::Time path_stamp_;
+  ros::Time controller_failed_since_;  ///< zero unless the controller reports FAILED
   int replan_failures_{0};
 };
 

@@ -76,6 +76,11 @@ struct LoopParams
   /// desk seen at a grazing angle stays a frontier for ever). It is never selected again, and does
   /// not keep the exploration from completing. 0: off.
   double exhausted_radius{0.5};
+  /// When only blacklisted frontiers are left, the blacklist is cleared (here and in the frontier
+  /// node) and they are tried again, at most this many times in an exploration; then the
+  /// exploration ends as all_blacklisted. A goal that failed once (a sensor hiccup, an unlucky
+  /// plan) does not end an exploration with half the building unknown.
+  int blacklist_retries{2};
 
   bool validate(std::string* why) const;
 };
@@ -103,6 +108,8 @@ struct LoopCommand
   std::vector<explorer_core::Pose2D> blacklist;
   /// Succeeded near here: blacklisted goals within blacklist_radius may be tried again.
   std::optional<explorer_core::Pose2D> clear_blacklist_near;
+  /// Only blacklisted frontiers are left: clear the whole blacklist and try them again.
+  bool clear_blacklist_all{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 
@@ -166,6 +173,8 @@ private:
   std::vector<Blacklisted> blacklist_;
   std::vector<explorer_core::Pose2D> reached_;  ///< goals reached (succeeded)
   std::size_t exhausted_frontiers_{0};
+  int blacklist_clears_{0};
+  double retry_wait_until_{-1.0};  ///< after a clear: fresh frontiers are awaited until then
 };
 
 }  // namespace explorer

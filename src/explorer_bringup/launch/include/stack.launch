@@ -10,6 +10,8 @@
   <arg name="seed" default="1"/>
   <arg name="use_mapping" default="true" doc="false: an external SLAM publishes /map and map->odom"/>
   <arg name="contact_count" default="contact_count"/>
+  <arg name="end_on_done" default="true" doc="the launch ends once the results are plotted"/>
+  <arg name="return_to_start" default="false"/>
 
   <node if="$(arg use_mapping)" pkg="nodelet" type="nodelet" name="mapping"
         args="load explorer_mapping/MappingNodelet manager" output="screen" required="true">
@@ -32,8 +34,12 @@
     <param name="seed" value="$(arg seed)"/>
     <!-- Frontier viewpoints need a position, not a heading: a 360-degree lidar sees all round. -->
     <param name="use_goal_heading" value="false"/>
+    <!-- Long queries across the building keep searching up to 5000 iterations or 2 s; once the
+         goal is reached, 800 more iterations polish the path (at 1000 iterations the length is
+         within 1 % of the best known, docs/planner.md), instead of spending the whole budget. -->
     <param name="max_iterations" value="5000"/>
     <param name="time_budget" value="2.0"/>
+    <param name="improve_iterations" value="800"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="controller" args="load explorer_controller/ControllerNodelet manager"
@@ -49,12 +55,15 @@
     <rosparam command="load" file="$(arg config_dir)/explorer.yaml"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="max_time" value="$(arg max_time)"/>
+    <param name="return_to_start" value="$(arg return_to_start)"/>
     <remap from="frontiers" to="/frontiers/frontiers"/>
     <remap from="contact_count" to="$(arg contact_count)"/>
   </node>
 
-  <!-- Makes the PNG plots once the loop reports done, then exits: the launch ends with it. -->
-  <node pkg="explorer" type="plot_results.py" name="results_plotter" args="--ros" output="screen" required="true">
+  <!-- Makes the PNG plots once the loop reports done, then exits: the launch ends with it
+       (unless end_on_done is false). -->
+  <node pkg="explorer" type="plot_results.py" name="results_plotter" args="--ros" output="screen"
+        required="$(arg end_on_done)">
     <param name="results_dir" value="$(arg results_dir)"/>
     <remap from="done" to="/explorer/done"/>
   </node>

@@ -1,0 +1,54 @@
+<!-- Shared by the whole-system .test files: explore_sim.launch on a world, and the test node that
+     watches it from the outside (test_exploration.cpp documents the checks). -->
+<launch>
+  <arg name="name"/>
+  <arg name="world"/>
+  <arg name="x"/>
+  <arg name="y"/>
+  <arg name="yaw" default="0.0"/>
+  <arg name="speed" default="6"/>
+  <arg name="max_time" default="1500" doc="[sim s] the exploration's limit, and the test's bound"/>
+  <arg name="expect_done" default="true"/>
+  <arg name="expected_outcomes" default="complete"/>
+  <arg name="min_coverage" default="0.95"/>
+  <arg name="min_distance" default="1.0"/>
+  <arg name="watch_time" default="120"/>
+  <arg name="grow_after" default="0"/>
+  <arg name="min_known_growth" default="1.0"/>
+  <arg name="expect_unreachable_frontier" default="false"/>
+  <arg name="return_to_start" default="false"/>
+  <arg name="time_limit" default="600" doc="[wall s]"/>
+  <arg name="results_dir" default="$(optenv ROS_HOME /tmp)/explorer_tests/$(arg name)"/>
+
+  <include file="$(find explorer_bringup)/launch/explore_sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="x" value="$(arg x)"/>
+    <arg name="y" value="$(arg y)"/>
+    <arg name="yaw" value="$(arg yaw)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="max_time" value="$(arg max_time)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
+    <arg name="end_on_done" value="false"/>
+    <arg name="return_to_start" value="$(arg return_to_start)"/>
+  </include>
+
+  <test test-name="$(arg name)" pkg="explorer_bringup" type="explorer_bringup_test_exploration"
+        time-limit="$(arg time_limit)">
+    <rosparam command="load" file="$(find explorer_bringup)/config/turtlebot2_kobuki.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="start_x" value="$(arg x)"/>
+    <param name="start_y" value="$(arg y)"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="expect_done" value="$(arg expect_done)"/>
+    <param name="expected_outcomes" value="$(arg expected_outcomes)"/>
+    <param name="min_coverage" value="$(arg min_coverage)"/>
+    <param name="max_sim_time" value="$(arg max_time)"/>
+    <param name="min_distance" value="$(arg min_distance)"/>
+    <param name="watch_time" value="$(arg watch_time)"/>
+    <param name="grow_after" value="$(arg grow_after)"/>
+    <param name="min_known_growth" value="$(arg min_known_growth)"/>
+    <param name="expect_unreachable_frontier" value="$(arg expect_unreachable_frontier)"/>
+    <param name="expect_return" value="$(arg return_to_start)"/>
+    <param name="wall_timeout" value="$(eval arg('time_limit') - 20)"/>
+  </test>
+</launch>

@@ -1,0 +1,296 @@
+// Whole-system rostest: the exploration launched by a .test file (explore_sim.launch, possibly with
+// faults injected in the simulator) is watched from the outside, as a user would: its latched
+// /explorer/done, its status, the collision counter and the results folder it writes. The world
+// file is the ground truth the saved map is scored against.
+//
+// Private parameters (set by each .test file):
+//   world              the simulator's world YAML (the ground truth)
+//   start_x, start_y   the robot's start [m]
+//   results_dir        where the launch writes its results
+//   expect_done        true: wait for /explorer/done and check the outcome and the results folder;
+//                      false: watch for watch_time [sim s] and check progress only
+//   expected_outcomes  comma-separated outcomes accepted in done (default "complete")
+//   min_coverage       fraction of the reachable free area (see reachableFree) that the saved map
+//                      must know as free (done mode)
+//   robot_radius       [m] for the reachable free area
+//   max_sim_time       [s] the exploration must end within this much sim time (done mode)
+//   watch_time         [sim s] how long to watch in progress mode
+//   min_distance       [m] the robot must have travelled at least this far
+//   min_known_growth   [m2] the known area must have grown by this much after grow_after [sim s]
+//   grow_after         [sim s] since the exploration started
+//   expect_return      true: the robot ended back at its start (return_to_start)
+//   expect_unreachable_frontier  true: the last FrontierArray must hold an unreachable frontier
+//   wall_timeout       [s] of wall time before the test gives up
+#include <explorer_msgs/ExplorationStatus.h>
+#include <explorer_msgs/FrontierArray.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/UInt32.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "explorer_core/inflation.h"
+#include "explorer_core/map_io.h"
+
+namespace
+{
+struct Watch
+{
+  std::vector<explorer_msgs::ExplorationStatus> statuses;
+  bool done{false};
+  explorer_msgs::ExplorationStatus done_msg;
+  unsigned contacts{0};
+  explorer_msgs::FrontierArray frontiers;
+};
+
+std::string param(const std::string& name, const std::string& fallback)
+{
+  std::string v;
+  return ros::param::get("~" + name, v) ? v : fallback;
+}
+
+double param(const std::string& name, double fallback)
+{
+  double v = fallback;
+  ros::param::get("~" + name, v);
+  return v;
+}
+
+/// The test's start, to tell this run's results from an earlier run's in the same folder.
+const std::time_t kTestStart = std::time(nullptr);
+
+/// Written (non-empty) since the test started.
+bool freshFile(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && st.st_size > 0 && st.st_mtime >= kTestStart;
+}
+
+/// The world's reachable free area: the free cells that the robot's footprint covers at some pose
+/// it can drive to from the start (centres with clearance >= robot_radius, 8-connected to the start
+/// cell). Closed rooms, and rooms behind gaps narrower than the robot, are excluded.
+cv::Mat reachableFree(const explorer_core::OccupancyGrid& world, double x, double y, double robot_radius,
+                      long* count)
+{
+  const explorer_core::OccupancyThresholds th;
+  const auto& g = world.geometry;
+  const cv::Mat obstacles = explorer_core::obstacleMask(world, th, true);
+  const cv::Mat clear = ~explorer_core::inflate(obstacles, robot_radius, g.resolution);
+  cv::Mat centres = cv::Mat::zeros(g.height, g.width, CV_8U);
+  *count = 0;
+  const auto start = g.worldToCell(x, y);
+  if (!g.contains(start) || !clear.at<uint8_t>(start.y, start.x))
+    return centres;
+  std::queue<explorer_core::Cell> open;
+  open.push(start);
+  centres.at<uint8_t>(start.y, start.x) = 255;
+  while (!open.empty())
+  {
+    const auto c = open.front();
+    open.pop();
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int nx = c.x + dx, ny = c.y + dy;
+        if (!g.contains(nx, ny) || centres.at<uint8_t>(ny, nx) || !clear.at<uint8_t>(ny, nx))
+          continue;
+        centres.at<uint8_t>(ny, nx) = 255;
+        open.push(explorer_core::Cell{nx, ny});
+      }
+  }
+  // Under the footprint of a reachable centre, and free in the world.
+  const cv::Mat footprint = explorer_core::inflate(centres, robot_radius, g.resolution);
+  cv::Mat reachable = footprint & ~obstacles;
+  *count = cv::countNonZero(reachable);
+  return reachable;
+}
+
+class ExplorationTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ros::NodeHandle nh;
+    done_sub_ = nh.subscribe<explorer_msgs::ExplorationStatus>(
+        "/explorer/done", 1, [this](const explorer_msgs::ExplorationStatus::ConstPtr& m) {
+          w_.done = true;
+          w_.done_msg = *m;
+        });
+    status_sub_ = nh.subscribe<explorer_msgs::ExplorationStatus>(
+        "/explorer/status", 100,
+        [this](const explorer_msgs::ExplorationStatus::ConstPtr& m) { w_.statuses.push_back(*m); });
+    frontier_sub_ = nh.subscribe<explorer_msgs::FrontierArray>(
+        "/frontiers/frontiers", 1, [this](const explorer_msgs::FrontierArray::ConstPtr& m) { w_.frontiers = *m; });
+    contact_sub_ = nh.subscribe<std_msgs::UInt32>("/sim/contact_count", 10,
+                                                  [this](const std_msgs::UInt32::ConstPtr& m) { w_.contacts = m->data; });
+  }
+
+  /// Spins until `until()` holds or wall_timeout passes; false on timeout.
+  template <typename F>
+  bool spinUntil(F until, double wall_timeout)
+  {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+    while (ros::ok() && ros::WallTime::now() < deadline)
+    {
+      ros::spinOnce();
+      if (until())
+        return true;
+      ros::WallDuration(0.05).sleep();
+    }
+    return false;
+  }
+
+  /// Known area at the first status at or after `t` [s of exploration]; -1 if none.
+  double knownAt(double t) const
+  {
+    for (const auto& s : w_.statuses)
+      if (s.elapsed_time >= t)
+        return s.known_area;
+    return -1.0;
+  }
+
+  Watch w_;
+  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_;
+};
+
+TEST_F(ExplorationTest, ExploresAsExpected)
+{
+  const std::string world_yaml = param("world", std::string());
+  const std::string results = param("results_dir", std::string());
+  const bool expect_done = param("expect_done", std::string("true")) == "true";
+  const double wall_timeout = param("wall_timeout", 600.0);
+  ASSERT_FALSE(world_yaml.empty()) << "~world not set";
+  ASSERT_FALSE(results.empty()) << "~results_dir not set";
+
+  if (!expect_done)
+  {
+    // Progress mode: the loop must keep working (and not end) for watch_time.
+    const double watch_time = param("watch_time", 120.0);
+    ASSERT_TRUE(spinUntil(
+        [&] { return w_.done || (!w_.statuses.empty() && w_.statuses.back().elapsed_time >= watch_time); },
+        wall_timeout))
+        << "no status reached " << watch_time << " s of exploration within " << wall_timeout << " s of wall time";
+    const auto& last = w_.statuses.back();
+    if (w_.done)
+      ADD_FAILURE() << "the exploration ended early: " << w_.done_msg.outcome << " after " << w_.done_msg.elapsed_time
+                    << " s";
+    EXPECT_NE(last.state, explorer_msgs::ExplorationStatus::FAILED);
+    EXPECT_GE(last.distance_travelled, param("min_distance", 1.0));
+    const double grow_after = param("grow_after", 0.0);
+    const double before = knownAt(grow_after);
+    ASSERT_GE(before, 0.0) << "no status at " << grow_after << " s";
+    EXPECT_GE(last.known_area - before, param("min_known_growth", 1.0))
+        << "known area " << before << " m2 at " << grow_after << " s, " << last.known_area << " m2 at "
+        << last.elapsed_time << " s";
+    EXPECT_EQ(w_.contacts, 0u) << "the robot touched an obstacle";
+    return;
+  }
+
+  ASSERT_TRUE(spinUntil([&] { return w_.done; }, wall_timeout))
+      << "no /explorer/done within " << wall_timeout << " s of wall time; last status: "
+      << (w_.statuses.empty() ? std::string("none") :
+                                w_.statuses.back().outcome + " at " + std::to_string(w_.statuses.back().elapsed_time));
+  const auto& done = w_.done_msg;
+  std::stringstream accepted(param("expected_outcomes", std::string("complete")));
+  bool outcome_ok = false;
+  for (std::string o; std::getline(accepted, o, ',');)
+    outcome_ok = outcome_ok || o == done.outcome;
+  EXPECT_TRUE(outcome_ok) << "outcome " << done.outcome << " not in {" << param("expected_outcomes", "complete")
+                          << "}";
+  EXPECT_LE(done.elapsed_time, param("max_sim_time", 1800.0));
+
+  // The results folder, as documented for explore_sim.launch, written by this run.
+  for (const char* file : { "/map.pgm", "/map.yaml", "/summary.yaml", "/coverage.csv", "/path.csv" })
+    EXPECT_TRUE(freshFile(results + file)) << results + file << " missing, empty or older than the test";
+  YAML::Node summary;
+  ASSERT_NO_THROW(summary = YAML::LoadFile(results + "/summary.yaml")) << results << "/summary.yaml";
+  for (const char* key : { "outcome", "sim_time_s", "distance_m", "collisions", "replans", "planning_failures",
+                           "known_free_m2", "t50_s", "t90_s", "t95_s", "t99_s" })
+    EXPECT_TRUE(summary[key]) << "summary.yaml has no " << key;
+  EXPECT_EQ(summary["outcome"].as<std::string>(), done.outcome);
+  EXPECT_EQ(summary["collisions"].as<unsigned>(), 0u) << "the robot touched an obstacle";
+  EXPECT_EQ(w_.contacts, 0u);
+  EXPECT_GE(summary["distance_m"].as<double>(), param("min_distance", 1.0));
+
+  std::ifstream csv(results + "/coverage.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "sim_time_s,known_free_m2,known_m2,distance_m");
+  int rows = 0;
+  while (std::getline(csv, row))
+    rows += !row.empty();
+  EXPECT_GE(rows, 2) << "coverage.csv";
+
+  explorer_core::LoadedMap world, map;
+  std::string error;
+  ASSERT_TRUE(explorer_core::loadMap(world_yaml, world, error)) << error;
+  ASSERT_TRUE(explorer_core::loadMap(results + "/map.yaml", map, error)) << error;
+  long reachable = 0;
+  const cv::Mat in_reach = reachableFree(world.grid, param("start_x", 0.0), param("start_y", 0.0),
+                                         param("robot_radius", 0.177), &reachable);
+  ASSERT_GT(reachable, 0) << "the robot cannot stand at its start in " << world_yaml;
+  const explorer_core::OccupancyThresholds th;
+  const auto& wg = world.grid.geometry;
+  const auto& mg = map.grid.geometry;
+  long known_free = 0;
+  for (int cy = 0; cy < wg.height; ++cy)
+    for (int cx = 0; cx < wg.width; ++cx)
+    {
+      if (!in_reach.at<uint8_t>(cy, cx))
+        continue;
+      const auto mc = mg.worldToCell(wg.cellCenterX(cx), wg.cellCenterY(cy));
+      known_free += mg.contains(mc) && th.isFree(map.grid.at(mc.x, mc.y));
+    }
+  const double coverage = static_cast<double>(known_free) / static_cast<double>(reachable);
+  std::printf("[exploration test] %s: %s after %.0f s, %.1f m, reachable free area known: %.4f (%ld of %ld cells)\n",
+              world_yaml.c_str(), done.outcome.c_str(), done.elapsed_time, done.distance_travelled, coverage,
+              known_free, reachable);
+  EXPECT_GE(coverage, param("min_coverage", 0.95));
+
+  if (param("expect_return", std::string("false")) == "true")
+  {
+    // return_to_start: the last pose of path.csv (sim_time_s,x,y,yaw) is back at the start.
+    std::ifstream path_csv(results + "/path.csv");
+    std::string line, last;
+    while (std::getline(path_csv, line))
+      if (!line.empty())
+        last = line;
+    double t = 0, x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << "path.csv's last line: " << last;
+    EXPECT_LT(std::hypot(x - param("start_x", 0.0), y - param("start_y", 0.0)), 0.5)
+        << "ended at (" << x << ", " << y << "), not back at the start";
+  }
+
+  if (param("expect_unreachable_frontier", std::string("false")) == "true")
+  {
+    // A frontier was seen that the robot cannot reach: it is reported, and was never a goal.
+    std::size_t unreachable = 0;
+    for (const auto& f : w_.frontiers.frontiers)
+      unreachable += !f.reachable;
+    EXPECT_GT(unreachable, 0u) << "no unreachable frontier among the last " << w_.frontiers.frontiers.size();
+  }
+
+  // The plotter writes the PNGs once done is out.
+  EXPECT_TRUE(spinUntil([&] { return freshFile(results + "/coverage.png") && freshFile(results + "/path.png"); },
+                        60.0))
+      << "coverage.png / path.png not written in " << results;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "exploration_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

@@ -14,5 +14,14 @@ foreach(dir config maps)
 endforeach()
 
 if(CATKIN_ENABLE_TESTING)
-  roslaunch_add_file_check(launch)
+  find_package(rostest REQUIRED)
+  # Every launch file whose packages are installed here. explore_robot.launch and the driver includes
+  # name packages that only the robot has (.rosinstall): test/check_launch_files.py checks them the
+  # same way, with stand-ins for the missing drivers, for every lidar and slam value.
+  foreach(launch_file explore_sim.launch scripted_mapping.launch record.launch include/stack.launch)
+    roslaunch_add_file_check(launch/${launch_file})
+  endforeach()
+  roslaunch_add_file_check(launch/playback.launch IGNORE_UNSET_ARGS)  # bag:= has no default
+  catkin_run_tests_target(rosunit launch_files rosunit-launch_files.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-launch_files.xml")
 endif()

@@ -19,6 +19,24 @@
   <exec_depend>explorer_sim</exec_depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <!-- explore_robot.launch's lidar drivers (released for Noetic; on Debian they come from
+       .rosinstall). kobuki_node is not listed: it has no Noetic release (.rosinstall brings it) and
+       is loaded by name into our nodelet manager. -->
+  <exec_depend>hls_lfcd_lds_driver</exec_depend>
+  <exec_depend>rplidar_ros</exec_depend>
+  <exec_depend>urg_node</exec_depend>
+  <test_depend>explorer_msgs</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>python3-matplotlib</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>visualization_msgs</test_depend>
 </package>

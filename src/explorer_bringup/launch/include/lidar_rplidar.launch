@@ -1,0 +1,15 @@
+<!-- Slamtec RPLidar through rplidar_ros (rplidarNode publishes sensor_msgs/LaserScan on scan).
+     Included by explore_robot.launch with lidar:=rplidar. -->
+<launch>
+  <arg name="config_dir" default="$(find explorer_bringup)/config"/>
+  <arg name="port" default="" doc="serial device; empty: serial_port of lidar_rplidar.yaml"/>
+  <arg name="frame" default="laser"/>
+  <arg name="scan_topic" default="scan"/>
+
+  <node pkg="rplidar_ros" type="rplidarNode" name="lidar" output="screen" respawn="true" respawn_delay="2">
+    <rosparam command="load" file="$(arg config_dir)/lidar_rplidar.yaml"/>
+    <param if="$(eval port != '')" name="serial_port" value="$(arg port)"/>
+    <param name="frame_id" value="$(arg frame)"/>
+    <remap from="scan" to="$(arg scan_topic)"/>
+  </node>
+</launch>

@@ -1,0 +1,65 @@
+<!-- Mapping and frontiers from a recorded bag: `rosbag play (clock)` into the mapper and the frontier
+     detector (and RViz), with use_sim_time. The bag needs a LaserScan topic and the tf odom -> base
+     frame -> laser (/tf, /tf_static); record.launch writes such bags.
+       roslaunch explorer_bringup playback.launch bag:=<file.bag> [rate:=1] [start:=0] [rviz:=true]
+         [scan_topic:=/scan] [odom_topic:=/odom] [base_frame:=base_footprint] [odom_frame:=odom]
+         [map_to_odom:=true] [urdf:=false] [exit_at_end:=false]
+     A bag with another robot's names, e.g. a Pioneer with a localizer running while it was recorded:
+       scan_topic:=/base_scan base_frame:=base_link map_to_odom:=false
+     (map_to_odom:=false: the bag's own map -> odom is used instead of our identity one). The map is
+     saved with `rosservice call /mapping/save_map` (explorer_msgs/SaveMap). -->
+<launch>
+  <arg name="bag" doc="the bag file to play"/>
+  <arg name="rate" default="1.0" doc="playback speed factor"/>
+  <arg name="start" default="0.0" doc="[s] offset into the bag to start from"/>
+  <arg name="delay" default="1.0" doc="[s] wait after advertising, so that subscribers connect first"/>
+  <arg name="scan_topic" default="/scan" doc="the bag's LaserScan topic (played as /scan)"/>
+  <arg name="odom_topic" default="/odom" doc="the bag's Odometry topic (played as /odom)"/>
+  <arg name="map_frame" default="map"/>
+  <arg name="odom_frame" default="odom"/>
+  <arg name="base_frame" default="base_footprint" doc="the bag's robot base frame"/>
+  <arg name="map_to_odom" default="true" doc="false: the bag carries map -> odom (a localizer's)"/>
+  <arg name="urdf" default="false" doc="true: our URDF's frames (base_footprint -> laser) for a bag without them"/>
+  <arg name="exit_at_end" default="false" doc="true: the launch ends when the bag has been played"/>
+  <arg name="rviz" default="false"/>
+  <arg name="config_dir" default="$(find explorer_bringup)/config"/>
+  <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
+  <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
+  <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results" doc="where ~save_map writes by default"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <!-- The bag's topics under the names the stack uses (a remap to itself is harmless). -->
+  <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg exit_at_end)"
+        args="--clock --rate $(arg rate) --start $(arg start) --delay $(arg delay) $(arg bag)
+              $(arg scan_topic):=/scan $(arg odom_topic):=/odom"/>
+
+  <group if="$(arg urdf)">
+    <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  </group>
+
+  <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
+
+  <node pkg="nodelet" type="nodelet" name="mapping" args="load explorer_mapping/MappingNodelet manager"
+        output="screen" required="true">
+    <rosparam command="load" file="$(arg robot_profile)"/>
+    <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+    <param name="odom_frame" value="$(arg odom_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="publish_map_to_odom" value="$(arg map_to_odom)"/>
+    <param name="save_path" value="$(arg results_dir)/map"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="frontiers" args="load explorer_frontiers/FrontierNodelet manager"
+        output="screen" required="true">
+    <rosparam command="load" file="$(arg robot_profile)"/>
+    <rosparam command="load" file="$(arg config_dir)/frontiers.yaml"/>
+    <param name="strategy" value="$(arg strategy)"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>
+</launch>

@@ -24,4 +24,8 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/playback.launch IGNORE_UNSET_ARGS)  # bag:= has no default
   catkin_run_tests_target(rosunit launch_files rosunit-launch_files.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-launch_files.xml")
+  # A bag recorded from the simulator at test time, played through playback.launch.
+  add_rostest(test/playback.test)
+  # RViz with rviz/explorer.rviz under Xvfb; the screenshot must show the map and the markers.
+  add_rostest(test/rviz_screenshot.test)
 endif()

@@ -6,7 +6,8 @@
          [map_to_odom:=true] [urdf:=false] [exit_at_end:=false]
      A bag with another robot's names, e.g. a Pioneer with a localizer running while it was recorded:
        scan_topic:=/base_scan base_frame:=base_link map_to_odom:=false
-     (map_to_odom:=false: the bag's own map -> odom is used instead of our identity one). The map is
+     (map_to_odom:=false: the bag's own map -> odom is used instead of our identity one; use it too
+     for a bag recorded with an external SLAM). Only the scan, odom and tf topics are played. The map is
      saved with `rosservice call /mapping/save_map` (explorer_msgs/SaveMap). -->
 <launch>
   <arg name="bag" doc="the bag file to play"/>
@@ -21,6 +22,7 @@
   <arg name="map_to_odom" default="true" doc="false: the bag carries map -> odom (a localizer's)"/>
   <arg name="urdf" default="false" doc="true: our URDF's frames (base_footprint -> laser) for a bag without them"/>
   <arg name="exit_at_end" default="false" doc="true: the launch ends when the bag has been played"/>
+  <arg name="extra_topics" default="" doc="more of the bag's topics to play, space-separated"/>
   <arg name="rviz" default="false"/>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
   <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
@@ -29,10 +31,12 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <!-- The bag's topics under the names the stack uses (a remap to itself is harmless). -->
+  <!-- Only the sensors and tf are played, under the names the stack uses (a remap to itself is
+       harmless): a /map in the bag (record.launch records one) would fight with our mapper's. -->
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg exit_at_end)"
         args="--clock --rate $(arg rate) --start $(arg start) --delay $(arg delay) $(arg bag)
-              $(arg scan_topic):=/scan $(arg odom_topic):=/odom"/>
+              $(arg scan_topic):=/scan $(arg odom_topic):=/odom
+              --topics $(arg scan_topic) $(arg odom_topic) /tf /tf_static $(arg extra_topics)"/>
 
   <group if="$(arg urdf)">
     <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>

@@ -177,6 +177,9 @@ class LaunchFiles(unittest.TestCase):
         self.assertEqual(nodes['/player'].type, 'play')
         for expected in ('--clock', '/tmp/some.bag', '/base_scan:=/scan', '/odom:=/odom'):
             self.assertIn(expected, play)
+        # Positional arguments before --topics (it takes every word after it); no /map from the bag.
+        topics = play[play.index('--topics') + 1:]
+        self.assertEqual(topics, ['/base_scan', '/odom', '/tf', '/tf_static'])
         self.assertEqual(play[play.index('--rate') + 1], '2')
         self.assertEqual(play[play.index('--start') + 1], '5')
         self.assertEqual(params['/mapping/base_frame'], 'base_link')

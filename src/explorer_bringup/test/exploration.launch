@@ -42,7 +42,8 @@
     <param name="expect_done" value="$(arg expect_done)"/>
     <param name="expected_outcomes" value="$(arg expected_outcomes)"/>
     <param name="min_coverage" value="$(arg min_coverage)"/>
-    <param name="max_sim_time" value="$(arg max_time)"/>
+    <!-- max_time ends the run at the first loop step after it: a few seconds of slack. -->
+    <param name="max_sim_time" value="$(eval float(arg('max_time')) + 10.0)"/>
     <param name="min_distance" value="$(arg min_distance)"/>
     <param name="watch_time" value="$(arg watch_time)"/>
     <param name="grow_after" value="$(arg grow_after)"/>

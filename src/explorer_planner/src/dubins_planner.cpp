@@ -289,14 +289,26 @@ public:
   ///              probability guide_bias a sample is drawn near one of them instead of uniformly
   FreeCellSampler(const ob::StateSpace* space, std::shared_ptr<const std::vector<Cell>> cells,
                   const explorer_core::GridGeometry& g, std::uint_fast32_t seed,
-                  std::shared_ptr<const std::vector<Pose2D>> guide = nullptr, double guide_bias = 0.0)
-    : ob::StateSampler(space), cells_(std::move(cells)), g_(g), guide_(std::move(guide)), guide_bias_(guide_bias)
+                  std::shared_ptr<const std::vector<Pose2D>> guide = nullptr, double guide_bias = 0.0,
+                  std::shared_ptr<const std::vector<Pose2D>> chain = nullptr)
+    : ob::StateSampler(space)
+    , cells_(std::move(cells))
+    , g_(g)
+    , guide_(std::move(guide))
+    , guide_bias_(guide_bias)
+    , chain_(std::move(chain))
   {
     rng_.setLocalSeed(seed);
   }
   void sampleUniform(ob::State* state) override
   {
     auto* s = state->as<Se2>();
+    if (chain_ && next_chain_ < chain_->size())
+    {
+      // The guide chain first, in order: RRT* grows it edge by edge into a first solution.
+      toState((*chain_)[next_chain_++], state);
+      return;
+    }
     if (guide_ && !guide_->empty() && rng_.uniform01() < guide_bias_)
     {
       // Near the grid path, heading along it: the narrow passages (doors) a uniform sampler
@@ -336,7 +348,59 @@ private:
   explorer_core::GridGeometry g_;
   std::shared_ptr<const std::vector<Pose2D>> guide_;
   double guide_bias_;
+  std::shared_ptr<const std::vector<Pose2D>> chain_;
+  std::size_t next_chain_{0};
 };
+
+/**
+ * The grid shortest path hugs the inflated obstacles (it touches their border at every corner and
+ * door jamb), where Dubins curves between poses on it cut into invalid space. Each cell is moved to
+ * the nearest cell within `window` cells whose clearance reaches required + extra (or, if none does,
+ * the cell of largest clearance in the window): corners get rounded off with room to spare and doors
+ * are crossed on their centre line. The window is smaller than the required clearance, so a point
+ * never jumps through a wall.
+ */
+std::vector<Cell> retractGuide(const ValidityRule& rule, const std::vector<Cell>& path, double required, double extra)
+{
+  const MapSnapshot& map = rule.map();
+  const auto& g = map.geometry();
+  const int window = std::max(0, static_cast<int>(std::floor(std::min(extra + 0.5 * required, required) / g.resolution)));
+  const float target = static_cast<float>(required + extra);
+  std::vector<Cell> out;
+  out.reserve(path.size());
+  for (const Cell& c : path)
+  {
+    if (map.clearance(c.x, c.y) >= target)
+    {
+      out.push_back(c);
+      continue;
+    }
+    Cell best = c;
+    float best_clear = map.clearance(c.x, c.y);
+    int best_d2 = std::numeric_limits<int>::max();  // of a cell reaching the target
+    for (int dy = -window; dy <= window; ++dy)
+      for (int dx = -window; dx <= window; ++dx)
+      {
+        const int d2 = dx * dx + dy * dy;
+        const int x = c.x + dx, y = c.y + dy;
+        if (d2 > window * window || !g.contains(x, y) ||
+            !rule.valid(g.cellCenterX(x), g.cellCenterY(y)))
+          continue;
+        const float clear = map.clearance(x, y);
+        if (clear >= target ? d2 < best_d2 : best_d2 == std::numeric_limits<int>::max() && clear > best_clear)
+        {
+          if (clear >= target)
+            best_d2 = d2;
+          best = Cell{x, y};
+          best_clear = clear;
+        }
+      }
+    out.push_back(best);
+  }
+  return out;
+}
+
+constexpr double kGuideExtraClearance = 0.25;  ///< [m] sought beyond the required clearance along the guide
 
 /// Poses along a grid path, each heading towards the path a few cells further on.
 std::vector<Pose2D> guidePoses(const explorer_core::GridGeometry& g, const std::vector<Cell>& path)
@@ -352,6 +416,63 @@ std::vector<Pose2D> guidePoses(const explorer_core::GridGeometry& g, const std::
                            std::atan2(static_cast<double>(b.y - a.y), static_cast<double>(b.x - a.x))});
   }
   return poses;
+}
+
+/**
+ * A chain of guide poses, start to goal, that RRT* can grow edge by edge when they are its first
+ * samples: each pose is the farthest guide pose within `range` (Dubins) whose nearest chain pose
+ * (under the Dubins distance, as RRT*'s nearest-neighbour step picks it) reaches it by a valid edge.
+ * Where no guide pose ahead can be reached, the chain skips a little ahead and goes on: the samples
+ * are then only hints, and RRT* repairs the gap by its own sampling.
+ */
+std::vector<Pose2D> guideChain(DubinsTool& tool, const ValidityRule& rule, double step, double range,
+                               const std::vector<Pose2D>& roots, const std::vector<Pose2D>& guide, const Pose2D& goal,
+                               bool use_goal_heading)
+{
+  std::vector<Pose2D> chain;
+  if (guide.size() < 2)
+    return chain;
+  std::vector<Pose2D> nodes = roots;
+  const auto reachable = [&](const Pose2D& q) {
+    double best = std::numeric_limits<double>::infinity();
+    const Pose2D* from = nullptr;
+    for (const Pose2D& n : nodes)
+    {
+      const double d = tool.distance(n, q);
+      if (d < best)
+        best = d, from = &n;
+    }
+    return from && best <= 0.999 * range && edgeValid(tool, *from, q, rule, step);
+  };
+  const double res = rule.map().geometry().resolution;
+  const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.2 / res)));
+  const std::size_t span = static_cast<std::size_t>(std::ceil(range / res));
+  std::size_t i = 0;
+  const std::size_t last = guide.size() - 1;
+  while (i < last)
+  {
+    std::size_t next = 0;
+    for (std::size_t j = std::min(last, i + span); j > i; j = j > i + stride ? j - stride : i)
+    {
+      Pose2D q = guide[j];
+      if (j == last)
+        q = use_goal_heading ? goal : Pose2D{goal.x, goal.y, q.yaw};
+      if (reachable(q))
+      {
+        next = j;
+        chain.push_back(q);
+        nodes.push_back(q);
+        break;
+      }
+    }
+    if (next == 0)
+    {
+      next = std::min(last, i + stride);  // a gap: a hint only, not a tree node
+      chain.push_back(next == last && use_goal_heading ? goal : guide[next]);
+    }
+    i = next;
+  }
+  return chain;
 }
 
 /// Goal position within a tolerance, heading free; goal-biased samples take a random heading.
@@ -765,14 +886,25 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
       }
   if (cells->empty())
     cells->push_back(g.worldToCell(start.x, start.y));
-  std::shared_ptr<const std::vector<Pose2D>> guide;
+  std::vector<Pose2D> roots;
+  for (int k = 0; k < P.start_headings; ++k)
+    roots.push_back(
+        Pose2D{start.x, start.y, explorer_core::normalizeAngle(start.yaw + 2.0 * M_PI * k / P.start_headings)});
+  std::shared_ptr<const std::vector<Pose2D>> guide, chain;
   if (P.guide_bias > 0.0)
-    guide = std::make_shared<const std::vector<Pose2D>>(guidePoses(
-        g, explorer_core::shortestGridPath(g, passable, g.worldToCell(start.x, start.y), g.worldToCell(goal.x, goal.y))));
+  {
+    const auto grid_path =
+        explorer_core::shortestGridPath(g, passable, g.worldToCell(start.x, start.y), g.worldToCell(goal.x, goal.y));
+    guide = std::make_shared<const std::vector<Pose2D>>(guidePoses(g, grid_path));
+    chain = std::make_shared<const std::vector<Pose2D>>(
+        guideChain(tool, rule, step, P.range, roots,
+                   guidePoses(g, retractGuide(rule, grid_path, P.clearance(), kGuideExtraClearance)), goal,
+                   req.use_goal_heading));
+  }
   const auto seed = static_cast<std::uint_fast32_t>(P.seed);
   const double guide_bias = P.guide_bias;
-  space->setStateSamplerAllocator([cells, g, seed, guide, guide_bias](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u, guide, guide_bias);
+  space->setStateSamplerAllocator([cells, g, seed, guide, guide_bias, chain](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u, guide, guide_bias, chain);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<GridValidityChecker>(si, rule));
@@ -781,11 +913,10 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  for (int k = 0; k < P.start_headings; ++k)
+  for (const Pose2D& root : roots)
   {
     ob::ScopedState<> s(space);
-    const double turn = 2.0 * M_PI * k / P.start_headings;
-    toState(Pose2D{start.x, start.y, explorer_core::normalizeAngle(start.yaw + turn)}, s.get());
+    toState(root, s.get());
     pdef->addStartState(s);
   }
   if (req.use_goal_heading)
@@ -804,10 +935,14 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
                                                    : -std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
   double first_solution = -1.0;
+  int first_solution_iteration = -1;
   pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
+      [&](const ob::Planner* pl, const std::vector<const ob::State*>&, const ob::Cost) {
         if (first_solution < 0.0)
+        {
           first_solution = elapsed();
+          first_solution_iteration = static_cast<int>(static_cast<const og::RRTstar*>(pl)->numIterations());
+        }
       });
 
   auto planner = std::make_shared<TrackedRRTstar>(si);
@@ -866,6 +1001,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   result.stats.iterations = planner->numIterations();
   result.stats.tree_nodes = static_cast<unsigned>(planner->treeSize());
   result.stats.first_solution_time = first_solution;
+  result.stats.first_solution_iteration = first_solution_iteration;
   {
     ob::PlannerData data(si);
     planner->getPlannerData(data);

@@ -179,6 +179,7 @@ int main(int argc, char** argv)
         std::vector<double> it_len, it_raw, t_len;
         bool ok1000{false};
         double first{-1};
+        int first_iteration{-1};
       };
       std::vector<Run> runs;
       for (int s = 0; s < seeds; ++s)
@@ -199,6 +200,7 @@ int main(int argc, char** argv)
         req.iteration_checkpoints.assign(kIterations.begin(), kIterations.end() - 1);
         const PlanResult a = planner.plan(req);
         run.first = a.stats.first_solution_time;
+        run.first_iteration = a.stats.first_solution_iteration;
         for (const auto& c : a.checkpoints)
         {
           run.it_len.push_back(c.solved ? c.length : -1.0);
@@ -247,8 +249,17 @@ int main(int argc, char** argv)
           if (run.t_len[k] > 0.0)
             ratio_t[k].push_back(run.t_len[k] / q.best);
       }
-      std::fprintf(stderr, "#   query %zu: (%.2f, %.2f) -> (%.2f, %.2f), best %.2f m\n", qi, q.start.x, q.start.y,
-                   q.goal.x, q.goal.y, q.best);
+      int ok_runs = 0;
+      std::vector<double> first_it;
+      for (const Run& run : runs)
+      {
+        ok_runs += run.ok1000 ? 1 : 0;
+        first_it.push_back(run.first_iteration >= 0 ? run.first_iteration : 1e9);
+      }
+      std::fprintf(stderr,
+                   "#   query %zu: (%.2f, %.2f) -> (%.2f, %.2f), best %.2f m, reached within 1000 iterations in %d/%zu "
+                   "runs, median first-solution iteration %.0f\n",
+                   qi, q.start.x, q.start.y, q.goal.x, q.goal.y, q.best, ok_runs, runs.size(), median(first_it));
     }
   }
   if (success.empty())

@@ -50,6 +50,7 @@ struct PlanStats
   unsigned tree_nodes{0};
   double planning_time{0.0};         ///< [s] total, post-processing included
   double first_solution_time{-1.0};  ///< [s] since the start of the query; -1 when none
+  int first_solution_iteration{-1};  ///< RRT* iteration of the first path reaching the goal; -1 when none
   double cost{0.0};                  ///< RRT* path length [m] before post-processing
   double final_length{0.0};          ///< [m] after post-processing
   double lower_bound{0.0};           ///< Dubins distance start->goal ignoring obstacles [m]

@@ -24,6 +24,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <time.h>
+
 #include "dubins_space.h"
 #include "grid_nearest_neighbors.h"
 
@@ -107,6 +109,14 @@ void setOmplLogSink(std::function<void(int, const std::string&)> sink)
 // Dubins helpers on Pose2D
 namespace
 {
+/// CPU time [s] used by the calling thread (PlanRequest::cpu_time).
+double threadCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 using Se2 = ob::SE2StateSpace::StateType;
 
 void toState(const Pose2D& p, ob::State* s)
@@ -401,6 +411,7 @@ std::vector<Cell> retractGuide(const ValidityRule& rule, const std::vector<Cell>
 }
 
 constexpr double kGuideExtraClearance = 0.25;  ///< [m] sought beyond the required clearance along the guide
+constexpr double kChainBudgetShare = 0.3;      ///< the guide chain stops growing after this share of the budget
 
 /// Poses along a grid path, each heading towards the path a few cells further on.
 std::vector<Pose2D> guidePoses(const explorer_core::GridGeometry& g, const std::vector<Cell>& path)
@@ -427,7 +438,7 @@ std::vector<Pose2D> guidePoses(const explorer_core::GridGeometry& g, const std::
  */
 std::vector<Pose2D> guideChain(DubinsTool& tool, const ValidityRule& rule, double step, double range,
                                const std::vector<Pose2D>& roots, const std::vector<Pose2D>& guide, const Pose2D& goal,
-                               bool use_goal_heading)
+                               bool use_goal_heading, const std::function<bool()>& out_of_time)
 {
   std::vector<Pose2D> chain;
   if (guide.size() < 2)
@@ -449,7 +460,7 @@ std::vector<Pose2D> guideChain(DubinsTool& tool, const ValidityRule& rule, doubl
   const std::size_t span = static_cast<std::size_t>(std::ceil(range / res));
   std::size_t i = 0;
   const std::size_t last = guide.size() - 1;
-  while (i < last)
+  while (i < last && !out_of_time())
   {
     std::size_t next = 0;
     for (std::size_t j = std::min(last, i + span); j > i; j = j > i + stride ? j - stride : i)
@@ -796,7 +807,10 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
 {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const double cpu0 = req.cpu_time ? threadCpuSeconds() : 0.0;
+  const auto elapsed = [&] {
+    return req.cpu_time ? threadCpuSeconds() - cpu0 : std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   PlanResult result;
   const PlannerParams& P = params_;
 
@@ -899,7 +913,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     chain = std::make_shared<const std::vector<Pose2D>>(
         guideChain(tool, rule, step, P.range, roots,
                    guidePoses(g, retractGuide(rule, grid_path, P.clearance(), kGuideExtraClearance)), goal,
-                   req.use_goal_heading));
+                   req.use_goal_heading, [&] { return elapsed() > kChainBudgetShare * budget; }));
   }
   const auto seed = static_cast<std::uint_fast32_t>(P.seed);
   const double guide_bias = P.guide_bias;
@@ -1031,7 +1045,9 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   }
   result.stats.cost = pathLength(tool, raw);
 
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  // (On the CPU clock this wall-clock deadline is conservative: wall time passes at least as fast.)
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget - elapsed()));
   std::vector<Pose2D> w = postProcess(raw, exact, deadline);
   std::vector<Pose2D> poses = interpolatePath(w, P.turning_radius, step);
   // Revalidation of what is returned, with the very check firstBlockedIndex() applies, so that a

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace explorer_planner
 {
@@ -51,16 +53,32 @@ public:
     ompl::base::DubinsStateSpace::interpolate(from, path, t, state);
   }
 
-  /// The shortest forward Dubins curve from a to b, in units of the turning radius.
+  /**
+   * The shortest forward Dubins curve from a to b, in units of the turning radius. RRT* asks for the
+   * same pair several times in one iteration (nearest neighbours, edge cost, motion check, its
+   * interpolation), so recent results are kept in a small table keyed by the two states' addresses
+   * and checked against their values (a freed state's address can be reused). One space per query:
+   * not for concurrent use.
+   */
   Path word(const ompl::base::State* a, const ompl::base::State* b) const
   {
     const auto* s1 = a->as<StateType>();
     const auto* s2 = b->as<StateType>();
-    const double dx = s2->getX() - s1->getX();
-    const double dy = s2->getY() - s1->getY();
+    const double v[6] = {s1->getX(), s1->getY(), s1->getYaw(), s2->getX(), s2->getY(), s2->getYaw()};
+    const auto h = (reinterpret_cast<std::uintptr_t>(a) >> 4) * 0x9E3779B97F4A7C15ull ^
+                   (reinterpret_cast<std::uintptr_t>(b) >> 4) * 0xC2B2AE3D27D4EB4Full;
+    CacheEntry& e = cache_[(h >> 40) % kCacheSize];
+    if (e.a == a && e.b == b && std::equal(v, v + 6, e.v))
+      return e.path;
+    const double dx = v[3] - v[0];
+    const double dy = v[4] - v[1];
     const double d = std::sqrt(dx * dx + dy * dy) / rho_;
     const double th = d > 0.0 ? std::atan2(dy, dx) : 0.0;
-    return solve(d, mod2pi(s1->getYaw() - th), mod2pi(s2->getYaw() - th));
+    e.a = a;
+    e.b = b;
+    std::copy(v, v + 6, e.v);
+    e.path = solve(d, mod2pi(v[2] - th), mod2pi(v[5] - th));
+    return e.path;
   }
 
   /// Normalised problem: from (0, 0, alpha) to (d, 0, beta).
@@ -157,6 +175,16 @@ public:
   }
 
 private:
+  struct CacheEntry
+  {
+    const ompl::base::State* a{nullptr};
+    const ompl::base::State* b{nullptr};
+    double v[6]{};
+    Path path;
+  };
+  static constexpr std::size_t kCacheSize = 1024;
+  mutable std::vector<CacheEntry> cache_ = std::vector<CacheEntry>(kCacheSize);
+
   /// Integrates the word from (0, 0, alpha) and checks it ends at (d, 0, beta).
   static bool arrives(const Path& path, double d, double alpha, double beta)
   {

@@ -1,7 +1,10 @@
 // Planner benchmark: seeded RRT* queries on map_server worlds; prints key=value medians on stdout
 // (details on stderr). Not a test: nothing here asserts.
 //
-//   planner_bench [--quick] [--full] [--seeds N] [--pairs M] [--time-seeds K] [--config FILE]... WORLD.yaml...
+//   planner_bench [--quick] [--full] [--wall-time] [--seeds N] [--pairs M] [--time-seeds K] [--config FILE]...
+//                 WORLD.yaml...
+// Default: the protocol, 20 seeds x 10 pairs per world, time budgets on every seed, times in
+// the thread's CPU time (--wall-time: wall-clock). --quick: 3 seeds x 3 pairs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -47,7 +50,8 @@ std::string budgetKey(double b)
 
 int main(int argc, char** argv)
 {
-  int seeds = 5, pairs = 5, time_seeds = 2, best_iterations = 8000;
+  int seeds = 20, pairs = 10, time_seeds = -1, best_iterations = 8000;
+  bool cpu_time = true;
   std::vector<std::string> configs, worlds;
   for (int i = 1; i < argc; ++i)
   {
@@ -63,7 +67,9 @@ int main(int argc, char** argv)
     if (a == "--quick")
       seeds = 3, pairs = 3, time_seeds = 1, best_iterations = 4000;
     else if (a == "--full")
-      seeds = 20, pairs = 10, time_seeds = -1;  // the protocol: 20 seeds x 10 pairs (long)
+      seeds = 20, pairs = 10, time_seeds = -1;  // the protocol (the default)
+    else if (a == "--wall-time")
+      cpu_time = false;
     else if (a == "--seeds")
       seeds = std::atoi(next().c_str());
     else if (a == "--pairs")
@@ -84,7 +90,7 @@ int main(int argc, char** argv)
     time_seeds = seeds;
   if (worlds.empty() || seeds < 1 || pairs < 1)
   {
-    std::fprintf(stderr, "usage: planner_bench [--quick] [--full] [--seeds N] [--pairs M] [--time-seeds K] "
+    std::fprintf(stderr, "usage: planner_bench [--quick] [--full] [--wall-time] [--seeds N] [--pairs M] [--time-seeds K] "
                          "[--config FILE]... WORLD.yaml...\n");
     return 2;
   }
@@ -192,6 +198,7 @@ int main(int argc, char** argv)
         req.start = q.start;
         req.goal = q.goal;
         req.use_goal_heading = false;
+        req.cpu_time = cpu_time;
         Run run;
         // Iterations: one run of 4000 iterations, observed at 500, 1000 and 2000 (RRT* with a fixed
         // seed is the same tree then as a run stopped there).
@@ -267,7 +274,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "planner_bench: no query could be set up\n");
     return 1;
   }
-  std::fprintf(stderr, "# runs: %zu (time budgets on %d of %d seeds); medians below\n", success.size(), time_seeds, seeds);
+  std::fprintf(stderr, "# runs: %zu (time budgets on %d of %d seeds, %s); medians below\n", success.size(), time_seeds,
+               seeds, cpu_time ? "times in thread CPU time" : "times in wall-clock time");
   for (std::size_t k = 0; k < kIterations.size(); ++k)
     std::fprintf(stderr, "# raw RRT* (no post-processing) length ratio at %d iterations: %.3f\n", kIterations[k],
                  median(raw_it[k]));

@@ -42,6 +42,9 @@ struct PlanRequest
   /// and at these elapsed times [s] is reported in PlanResult::checkpoints (the budget must cover them).
   std::vector<int> iteration_checkpoints;
   std::vector<double> time_checkpoints;
+  /// Benchmark hook: measure the time budget, the checkpoints and the reported times in the calling
+  /// thread's CPU time instead of wall-clock time (figures that do not depend on the machine's load).
+  bool cpu_time{false};
 };
 
 struct PlanStats

@@ -325,6 +325,64 @@ TEST(DubinsPlanner, GuidedSamplingThroughANarrowDoor)
   EXPECT_GE(guided, uniform + 3) << "guided " << guided << ", uniform " << uniform;
 }
 
+TEST(DubinsPlanner, GuideChainThroughAWindingCorridor)
+{
+  // A 6 x 6 m serpentine: three walls, each leaving a 1 m gap at alternating ends, so the way from
+  // the bottom-left corridor to the top-left one is about 22 m with six sharp turns. The guide chain
+  // (grid A* path moved off the inflation border, fed to RRT* in order as its first samples)
+  // reaches the goal within tens of iterations; uniform sampling rarely does within 100.
+  OccupancyGrid grid = emptyGrid(6, 6);
+  addBorder(grid);
+  fillRect(grid, 0.0, 1.45, 5.0, 1.55);
+  fillRect(grid, 1.0, 2.95, 6.0, 3.05);
+  fillRect(grid, 0.0, 4.45, 5.0, 4.55);
+  PlanRequest req;
+  req.start = {0.8, 0.75, M_PI};  // facing the wall behind it: the start headings turn it round
+  req.goal = {0.8, 5.25, 0.0};
+  const int runs = 10;
+  int chained = 0;
+  for (int seed = 1; seed <= runs; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.max_iterations = 150;  // the chain's work is done by then (and the test stays quick)
+    p.guide_bias = 0.5;
+    p.start_headings = 8;
+    p.early_stop_ratio = 0.0;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    for (bool heading : {false, true})
+    {
+      req.use_goal_heading = heading;
+      const PlanResult r = planner.plan(req);
+      ASSERT_EQ(r.status, PlanStatus::kSuccess) << "seed " << seed << ": " << r.message;
+      expectDrivable(planner, r, seed);
+      EXPECT_LE(std::hypot(r.path.back().x - req.goal.x, r.path.back().y - req.goal.y), p.goal_tolerance + 1e-6)
+          << "seed " << seed;
+      EXPECT_GT(r.stats.final_length, 18.0) << "seed " << seed;  // no way through a wall
+      ASSERT_GE(r.stats.first_solution_iteration, 1) << "seed " << seed;
+      if (r.stats.first_solution_iteration <= 100)
+        ++chained;
+    }
+  }
+  std::printf("winding corridor: first solution within 100 iterations in %d of %d runs\n", chained, 2 * runs);
+  EXPECT_GE(chained, 2 * runs - 2);
+
+  // Plain uniform RRT* on the same query, for contrast: far fewer runs reach the goal that early.
+  int uniform = 0;
+  for (int seed = 1; seed <= runs; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.max_iterations = 100;
+    p.start_headings = 8;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    req.use_goal_heading = false;
+    uniform += planner.plan(req).status == PlanStatus::kSuccess ? 1 : 0;
+  }
+  std::printf("winding corridor, uniform sampling, 100 iterations: %d of %d\n", uniform, runs);
+  EXPECT_LE(uniform, 2);
+}
+
 TEST(DubinsPlanner, FirstBlockedIndex)
 {
   OccupancyGrid grid = emptyGrid(6, 4);
@@ -429,6 +487,12 @@ TEST(DubinsPlanner, TimeBudgetHoldsAndSeedsReproduce)
   const PlanResult r = planner.plan(req);
   EXPECT_LT(r.stats.planning_time, 3.0);
   EXPECT_LT(r.stats.iterations, 100000000u);
+  // The benchmark's CPU-time clock holds the budget too.
+  PlanRequest cpu = req;
+  cpu.cpu_time = true;
+  const PlanResult c = planner.plan(cpu);
+  EXPECT_LT(c.stats.planning_time, 3.0);
+  EXPECT_LT(c.stats.iterations, 100000000u);
   // Same seed, same iterations: the same path.
   PlanRequest q = req;
   q.max_iterations = 600;

@@ -883,6 +883,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
 
   // OMPL problem: bounds from the map, our validity checker, motion validator and sampler.
   auto space = std::make_shared<detail::SafeDubinsStateSpace>(P.turning_radius);
+  space->enableWordCache();
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, g.origin_x);
   bounds.setHigh(0, g.origin_x + g.width * g.resolution);

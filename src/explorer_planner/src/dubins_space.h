@@ -57,29 +57,40 @@ public:
    * The shortest forward Dubins curve from a to b, in units of the turning radius. RRT* asks for the
    * same pair several times in one iteration (nearest neighbours, edge cost, motion check, its
    * interpolation), so recent results are kept in a small table keyed by the two states' addresses
-   * and checked against their values (a freed state's address can be reused). One space per query:
-   * not for concurrent use.
+   * and checked against their values (a freed state's address can be reused), once
+   * enableWordCache() was called (the planner does it for its own space). Not for concurrent use.
    */
   Path word(const ompl::base::State* a, const ompl::base::State* b) const
   {
     const auto* s1 = a->as<StateType>();
     const auto* s2 = b->as<StateType>();
     const double v[6] = {s1->getX(), s1->getY(), s1->getYaw(), s2->getX(), s2->getY(), s2->getYaw()};
-    const auto h = (reinterpret_cast<std::uintptr_t>(a) >> 4) * 0x9E3779B97F4A7C15ull ^
-                   (reinterpret_cast<std::uintptr_t>(b) >> 4) * 0xC2B2AE3D27D4EB4Full;
-    CacheEntry& e = cache_[(h >> 40) % kCacheSize];
-    if (e.a == a && e.b == b && std::equal(v, v + 6, e.v))
-      return e.path;
+    CacheEntry* e = nullptr;
+    if (!cache_.empty())
+    {
+      const auto h = (reinterpret_cast<std::uintptr_t>(a) >> 4) * 0x9E3779B97F4A7C15ull ^
+                     (reinterpret_cast<std::uintptr_t>(b) >> 4) * 0xC2B2AE3D27D4EB4Full;
+      e = &cache_[(h >> 40) % kCacheSize];
+      if (e->a == a && e->b == b && std::equal(v, v + 6, e->v))
+        return e->path;
+    }
     const double dx = v[3] - v[0];
     const double dy = v[4] - v[1];
     const double d = std::sqrt(dx * dx + dy * dy) / rho_;
     const double th = d > 0.0 ? std::atan2(dy, dx) : 0.0;
-    e.a = a;
-    e.b = b;
-    std::copy(v, v + 6, e.v);
-    e.path = solve(d, mod2pi(v[2] - th), mod2pi(v[5] - th));
-    return e.path;
+    const Path path = solve(d, mod2pi(v[2] - th), mod2pi(v[5] - th));
+    if (e)
+    {
+      e->a = a;
+      e->b = b;
+      std::copy(v, v + 6, e->v);
+      e->path = path;
+    }
+    return path;
   }
+
+  /// Keeps recent words (see word()); about 100 kB, worth it for a planning query's thousands of calls.
+  void enableWordCache() { cache_.assign(kCacheSize, CacheEntry{}); }
 
   /// Normalised problem: from (0, 0, alpha) to (d, 0, beta).
   static Path solve(double d, double alpha, double beta)
@@ -183,7 +194,7 @@ private:
     Path path;
   };
   static constexpr std::size_t kCacheSize = 1024;
-  mutable std::vector<CacheEntry> cache_ = std::vector<CacheEntry>(kCacheSize);
+  mutable std::vector<CacheEntry> cache_;  ///< empty: no caching
 
   /// Integrates the word from (0, 0, alpha) and checks it ends at (d, 0, beta).
   static bool arrives(const Path& path, double d, double alpha, double beta)

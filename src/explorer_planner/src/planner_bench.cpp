@@ -114,6 +114,7 @@ int main(int argc, char** argv)
   base.early_stop_ratio = 0.0;
 
   std::vector<double> first_ms, success;
+  std::vector<std::vector<double>> success_t(kBudgets.size());  // reached the goal within each budget
   std::vector<std::vector<double>> ratio_it(kIterations.size()), raw_it(kIterations.size()),
       ratio_t(kBudgets.size());
   for (std::size_t w = 0; w < worlds.size(); ++w)
@@ -253,8 +254,11 @@ int main(int argc, char** argv)
             raw_it[k].push_back(run.it_raw[k] / q.best);
         }
         for (std::size_t k = 0; k < run.t_len.size(); ++k)
+        {
+          success_t[k].push_back(run.t_len[k] > 0.0 ? 1.0 : 0.0);
           if (run.t_len[k] > 0.0)
             ratio_t[k].push_back(run.t_len[k] / q.best);
+        }
       }
       int ok_runs = 0;
       std::vector<double> first_it;
@@ -288,5 +292,14 @@ int main(int argc, char** argv)
   for (std::size_t k = 0; k < kBudgets.size(); ++k)
     std::printf("planner_length_ratio_%s=%.3f\n", budgetKey(kBudgets[k]).c_str(), median(ratio_t[k]));
   std::printf("planner_success=%.3f\n", ok / static_cast<double>(success.size()));
+  // The same fraction within each time budget (over the runs with time budgets).
+  for (std::size_t k = 0; k < kBudgets.size(); ++k)
+  {
+    double n = 0.0;
+    for (double v : success_t[k])
+      n += v;
+    std::printf("planner_success_%s=%.3f\n", budgetKey(kBudgets[k]).c_str(),
+                success_t[k].empty() ? std::nan("") : n / static_cast<double>(success_t[k].size()));
+  }
   return 0;
 }

@@ -1,7 +1,10 @@
 // Planner benchmark: seeded RRT* queries on map_server worlds; prints key=value medians on stdout
 // (details on stderr). Not a test: nothing here asserts.
 //
-//   planner_bench [--quick] [--full] [--seeds N] [--pairs M] [--time-seeds K] [--config FILE]... WORLD.yaml...
+//   planner_bench [--quick] [--full] [--wall-time] [--seeds N] [--pairs M] [--time-seeds K] [--config FILE]...
+//                 WORLD.yaml...
+// Default: the protocol, 20 seeds x 10 pairs per world, time budgets on every seed, times in
+// the thread's CPU time (--wall-time: wall-clock). --quick: 3 seeds x 3 pairs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -47,7 +50,8 @@ std::string budgetKey(double b)
 
 int main(int argc, char** argv)
 {
-  int seeds = 5, pairs = 5, time_seeds = 2, best_iterations = 8000;
+  int seeds = 20, pairs = 10, time_seeds = -1, best_iterations = 8000;
+  bool cpu_time = true;
   std::vector<std::string> configs, worlds;
   for (int i = 1; i < argc; ++i)
   {
@@ -63,7 +67,9 @@ int main(int argc, char** argv)
     if (a == "--quick")
       seeds = 3, pairs = 3, time_seeds = 1, best_iterations = 4000;
     else if (a == "--full")
-      seeds = 20, pairs = 10, time_seeds = -1;  // the protocol: 20 seeds x 10 pairs (long)
+      seeds = 20, pairs = 10, time_seeds = -1;  // the protocol (the default)
+    else if (a == "--wall-time")
+      cpu_time = false;
     else if (a == "--seeds")
       seeds = std::atoi(next().c_str());
     else if (a == "--pairs")
@@ -84,7 +90,7 @@ int main(int argc, char** argv)
     time_seeds = seeds;
   if (worlds.empty() || seeds < 1 || pairs < 1)
   {
-    std::fprintf(stderr, "usage: planner_bench [--quick] [--full] [--seeds N] [--pairs M] [--time-seeds K] "
+    std::fprintf(stderr, "usage: planner_bench [--quick] [--full] [--wall-time] [--seeds N] [--pairs M] [--time-seeds K] "
                          "[--config FILE]... WORLD.yaml...\n");
     return 2;
   }
@@ -108,6 +114,7 @@ int main(int argc, char** argv)
   base.early_stop_ratio = 0.0;
 
   std::vector<double> first_ms, success;
+  std::vector<std::vector<double>> success_t(kBudgets.size());  // reached the goal within each budget
   std::vector<std::vector<double>> ratio_it(kIterations.size()), raw_it(kIterations.size()),
       ratio_t(kBudgets.size());
   for (std::size_t w = 0; w < worlds.size(); ++w)
@@ -179,6 +186,7 @@ int main(int argc, char** argv)
         std::vector<double> it_len, it_raw, t_len;
         bool ok1000{false};
         double first{-1};
+        int first_iteration{-1};
       };
       std::vector<Run> runs;
       for (int s = 0; s < seeds; ++s)
@@ -191,6 +199,7 @@ int main(int argc, char** argv)
         req.start = q.start;
         req.goal = q.goal;
         req.use_goal_heading = false;
+        req.cpu_time = cpu_time;
         Run run;
         // Iterations: one run of 4000 iterations, observed at 500, 1000 and 2000 (RRT* with a fixed
         // seed is the same tree then as a run stopped there).
@@ -199,6 +208,7 @@ int main(int argc, char** argv)
         req.iteration_checkpoints.assign(kIterations.begin(), kIterations.end() - 1);
         const PlanResult a = planner.plan(req);
         run.first = a.stats.first_solution_time;
+        run.first_iteration = a.stats.first_solution_iteration;
         for (const auto& c : a.checkpoints)
         {
           run.it_len.push_back(c.solved ? c.length : -1.0);
@@ -244,11 +254,23 @@ int main(int argc, char** argv)
             raw_it[k].push_back(run.it_raw[k] / q.best);
         }
         for (std::size_t k = 0; k < run.t_len.size(); ++k)
+        {
+          success_t[k].push_back(run.t_len[k] > 0.0 ? 1.0 : 0.0);
           if (run.t_len[k] > 0.0)
             ratio_t[k].push_back(run.t_len[k] / q.best);
+        }
       }
-      std::fprintf(stderr, "#   query %zu: (%.2f, %.2f) -> (%.2f, %.2f), best %.2f m\n", qi, q.start.x, q.start.y,
-                   q.goal.x, q.goal.y, q.best);
+      int ok_runs = 0;
+      std::vector<double> first_it;
+      for (const Run& run : runs)
+      {
+        ok_runs += run.ok1000 ? 1 : 0;
+        first_it.push_back(run.first_iteration >= 0 ? run.first_iteration : 1e9);
+      }
+      std::fprintf(stderr,
+                   "#   query %zu: (%.2f, %.2f) -> (%.2f, %.2f), best %.2f m, reached within 1000 iterations in %d/%zu "
+                   "runs, median first-solution iteration %.0f\n",
+                   qi, q.start.x, q.start.y, q.goal.x, q.goal.y, q.best, ok_runs, runs.size(), median(first_it));
     }
   }
   if (success.empty())
@@ -256,7 +278,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "planner_bench: no query could be set up\n");
     return 1;
   }
-  std::fprintf(stderr, "# runs: %zu (time budgets on %d of %d seeds); medians below\n", success.size(), time_seeds, seeds);
+  std::fprintf(stderr, "# runs: %zu (time budgets on %d of %d seeds, %s); medians below\n", success.size(), time_seeds,
+               seeds, cpu_time ? "times in thread CPU time" : "times in wall-clock time");
   for (std::size_t k = 0; k < kIterations.size(); ++k)
     std::fprintf(stderr, "# raw RRT* (no post-processing) length ratio at %d iterations: %.3f\n", kIterations[k],
                  median(raw_it[k]));
@@ -269,5 +292,14 @@ int main(int argc, char** argv)
   for (std::size_t k = 0; k < kBudgets.size(); ++k)
     std::printf("planner_length_ratio_%s=%.3f\n", budgetKey(kBudgets[k]).c_str(), median(ratio_t[k]));
   std::printf("planner_success=%.3f\n", ok / static_cast<double>(success.size()));
+  // The same fraction within each time budget (over the runs with time budgets).
+  for (std::size_t k = 0; k < kBudgets.size(); ++k)
+  {
+    double n = 0.0;
+    for (double v : success_t[k])
+      n += v;
+    std::printf("planner_success_%s=%.3f\n", budgetKey(kBudgets[k]).c_str(),
+                success_t[k].empty() ? std::nan("") : n / static_cast<double>(success_t[k].size()));
+  }
   return 0;
 }

@@ -20,6 +20,8 @@ namespace explorer_frontiers
 {
 namespace detail
 {
+void CellQueue::grow() { data.resize(std::max<std::size_t>(1024, 2 * data.size())); }
+
 void* allocateHuge(std::size_t bytes)
 {
   constexpr std::size_t kHuge = 2u << 20;
@@ -64,64 +66,83 @@ FrontierDetector::FrontierDetector(const FrontierParams& params) : params_(param
   thresholds_ = params_.thresholds();
 }
 
+void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
+{
+  const int w = geometry_.width;
+  const int h = geometry_.height;
+  const int words = words_;
+  const std::size_t o = static_cast<std::size_t>(y) * words;
+  const uint64_t* fr = free_.data() + o;
+  const uint64_t* same = unknown_.data() + o;
+  const uint64_t* above = y + 1 < h ? unknown_.data() + o + words : nullptr;
+  const uint64_t* below = y > 0 ? unknown_.data() + o - words : nullptr;
+  // A 1x3 horizontal dilation of word k of a packed row (the 3x3 kernel is separable).
+  auto dil = [words](const uint64_t* r, int k) {
+    const uint64_t prev = k > 0 ? r[k - 1] : 0, next = k + 1 < words ? r[k + 1] : 0;
+    return r[k] | (r[k] << 1) | (prev >> 63) | (r[k] >> 1) | (next << 63);
+  };
+  const bool eight = params_.neighbourhood == 8;
+  const bool border_row = y == 0 || y == h - 1;
+  const int last_word = (w - 1) >> 6;
+  const uint64_t last_bit = 1ull << ((w - 1) & 63);
+  uint64_t* fo = frontier_.data() + o;
+  uint64_t* co = clear_.data() + o;
+  uint64_t* dout = dilated_.data() + o;
+  long count = 0;
+  for (int k = 0; k < words; ++k)
+  {
+    uint64_t near_unknown = dil(same, k);
+    if (above)
+      near_unknown |= eight ? dil(above, k) : above[k];
+    if (below)
+      near_unknown |= eight ? dil(below, k) : below[k];
+    const uint64_t f = fr[k];
+    const uint64_t infl = inflated[k];
+    const uint64_t front = f & near_unknown & ~infl;
+    // Border cells are never traversed: the wavefront's neighbours then need no bounds checks.
+    uint64_t border = border_row ? 0 : ~0ull;
+    if (k == 0)
+      border &= ~1ull;
+    if (k == last_word)
+      border &= ~last_bit;
+    if (collect)
+      for (uint64_t m = front; m; m &= m - 1)
+        frontier_cells_.push_back(Cell{k * 64 + __builtin_ctzll(m), y});
+    else if (front != fo[k])
+      count += __builtin_popcountll(front) - __builtin_popcountll(fo[k]);
+    fo[k] = front;
+    co[k] = f & ~infl & border;
+    dout[k] = f & infl & border;
+  }
+  frontier_count_ = static_cast<std::size_t>(static_cast<long>(frontier_count_) + count);
+}
+
 void FrontierDetector::findFrontierCells()
 {
-  const GridGeometry& g = grid_->geometry;
-  const int w = g.width;
-  const int h = g.height;
-  const int words = explorer_core::packedWords(w);
+  const int w = geometry_.width;
+  const int h = geometry_.height;
   frontier_cells_.clear();
   // One read of the grid: each row is packed (64 cells to a word) into free, unknown and occupied
   // bits. Occupied rows feed the disc dilation (explorer_core::InflatedRowStream), which needs R
-  // rows of look-ahead, so row y is examined once row y + L (L = max(1, R)) is packed; free and
-  // unknown rows wait in a ring of L + 2. For the 8-neighbourhood the unknown rows are also
-  // dilated by one cell horizontally (the 3x3 kernel is separable).
+  // rows of look-ahead, so row y is masked once row y + L (L = max(1, R)) is packed (the unknown
+  // test needs row y + 1).
   explorer_core::InflatedRowStream inflated(*grid_, thresholds_, disc_);
   const int lag = std::max(1, inflated.radius());
-  const int ring_rows = lag + 2;
-  std::vector<uint64_t> fre(ring_rows * words), unk(ring_rows * words), unk_h(ring_rows * words), occ(words);
-  const std::vector<uint64_t> zero(words, 0);
-  auto ring = [&](const std::vector<uint64_t>& v, int r) -> const uint64_t* {
-    return r < 0 || r >= h ? zero.data() : v.data() + (r % ring_rows) * words;
-  };
-  const bool eight = params_.neighbourhood == 8;
+  std::vector<uint64_t> occ(words_);
   for (int r = 0; r < h + lag; ++r)
   {
     if (r < h)
     {
-      const std::size_t slot = static_cast<std::size_t>(r % ring_rows) * words;
-      explorer_core::packRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, thresholds_, &fre[slot],
-                             &unk[slot], occ.data());
-      explorer_core::dilateRowBits(&unk[slot], words, &unk_h[slot]);
-      if (r <= h - 1)
-        inflated.push(occ.data());
+      const std::size_t o = static_cast<std::size_t>(r) * words_;
+      explorer_core::packRow(grid_->data.data() + static_cast<std::size_t>(r) * w, w, thresholds_, &free_[o],
+                             &unknown_[o], occ.data());
+      inflated.push(occ.data());
     }
     const int y = r - lag;
-    if (y < 0)
-      continue;
-    const uint64_t* free_bits = ring(fre, y);
-    const uint64_t* above = eight ? ring(unk_h, y + 1) : ring(unk, y + 1);
-    const uint64_t* below = eight ? ring(unk_h, y - 1) : ring(unk, y - 1);
-    const uint64_t* same = ring(unk_h, y);
-    const uint64_t* blocked = nullptr;
-    for (int k = 0; k < words; ++k)
-    {
-      // Free cells next to unknown ones; the dilated obstacles are only computed for rows that
-      // have some.
-      uint64_t cand = free_bits[k] & (above[k] | below[k] | same[k]);
-      if (!cand)
-        continue;
-      if (!blocked)
-        blocked = inflated.inflated(y);
-      cand &= ~blocked[k];
-      while (cand)
-      {
-        const int b = __builtin_ctzll(cand);
-        cand &= cand - 1;
-        frontier_cells_.push_back(Cell{k * 64 + b, y});
-      }
-    }
+    if (y >= 0)
+      maskRow(y, inflated.inflated(y), true);
   }
+  frontier_count_ = frontier_cells_.size();
 }
 
 namespace
@@ -130,8 +151,12 @@ namespace
 /// is its first cell in row-major order and components come out in a stable order.
 struct UnionFind
 {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::vector<uint32_t>& parent;  ///< the caller's buffer, so that its capacity survives
+  UnionFind(std::vector<uint32_t>& buffer, std::size_t n) : parent(buffer)
+  {
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+  }
   uint32_t find(uint32_t a)
   {
     while (parent[a] != a)
@@ -151,14 +176,24 @@ struct UnionFind
 };
 }  // namespace
 
-void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
+void FrontierDetector::emitComponent(std::vector<Cell>& cells, uint32_t key, std::vector<Frontier>& out,
+                                     std::vector<uint32_t>& keys) const
 {
-  const GridGeometry& g = grid_->geometry;
+  // The size threshold is a length: cells x resolution, independent of the map's resolution.
+  const double min_cells = params_.min_frontier_length / geometry_.resolution;
+  if (static_cast<double>(cells.size()) < min_cells - 1e-9)
+    return;
+  splitAndEmit(cells, out);
+  keys.resize(out.size(), key);
+}
+
+void FrontierDetector::cluster(std::vector<Frontier>& frontiers)
+{
   const std::size_t n = frontier_cells_.size();
   const std::vector<Cell>& fc = frontier_cells_;
   // Labelling on the row-major list: each cell meets its left neighbour (the previous entry) and
   // the cells of the previous row within one column (a pointer that only moves forward).
-  UnionFind uf(n);
+  UnionFind uf(scratch_parent_, n);
   std::size_t prev_begin = 0, prev_end = 0, cur_begin = 0, p = 0;
   int cur_row = n ? fc[0].y : 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -181,7 +216,12 @@ void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
       uf.unite(static_cast<uint32_t>(q), static_cast<uint32_t>(i));
   }
   // Gather the cells of each component (roots are the smallest member, so order is stable).
-  std::vector<uint32_t> comp_of(n), count;
+  std::vector<uint32_t>& comp_of = scratch_comp_;
+  std::vector<uint32_t>& count = scratch_count_;
+  std::vector<uint32_t>& first = scratch_first_;
+  comp_of.resize(n);
+  count.clear();
+  first.clear();
   for (std::size_t i = 0; i < n; ++i)
   {
     const uint32_t r = uf.find(static_cast<uint32_t>(i));
@@ -189,6 +229,7 @@ void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
     {
       comp_of[i] = static_cast<uint32_t>(count.size());
       count.push_back(0);
+      first.push_back(static_cast<uint32_t>(i));
     }
     else
       comp_of[i] = comp_of[r];
@@ -199,12 +240,12 @@ void FrontierDetector::cluster(std::vector<Frontier>& frontiers) const
     comps[k].reserve(count[k]);
   for (std::size_t i = 0; i < n; ++i)
     comps[comp_of[i]].push_back(fc[i]);
-
-  // The size threshold is a length: cells x resolution, independent of the map's resolution.
-  const double min_cells = params_.min_frontier_length / g.resolution;
-  for (auto& cells : comps)
-    if (static_cast<double>(cells.size()) >= min_cells - 1e-9)
-      splitAndEmit(cells, frontiers);
+  keys_.clear();
+  for (std::size_t k = 0; k < comps.size(); ++k)
+  {
+    const Cell c0 = fc[first[k]];
+    emitComponent(comps[k], static_cast<uint32_t>(bit(c0.x, c0.y)), frontiers, keys_);
+  }
 }
 
 namespace
@@ -335,22 +376,23 @@ double FrontierDetector::frontierNormalYaw(const Frontier& f) const
   return std::atan2(ny, nx);
 }
 
-bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& frontiers, std::string& error)
+bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
 {
-  frontiers.clear();
-  frontier_cells_.clear();
   reach_valid_ = false;
   grid_ = nullptr;
   if (!grid.valid(&error))
   {
     error = "frontiers: " + error;
+    masks_valid_ = false;
     return false;
   }
   const GridGeometry& g = grid.geometry;
-  // Cell indices are stored as uint32 in the wavefront and bucket queues.
-  if (g.width > 65535 || g.height > 65535 || g.size() >= 0xffffffffu)
+  // Cell (bit) indices are stored as uint32 in the wavefront and bucket queues.
+  const std::size_t row_bits = static_cast<std::size_t>(explorer_core::packedWords(g.width)) * 64;
+  if (g.width > 65535 || g.height > 65535 || static_cast<uint64_t>(row_bits) * g.height >= 0xffffffffu)
   {
     error = "frontiers: grid " + g.describe() + " is too large (at most 65535 cells a side, 2^32 cells)";
+    masks_valid_ = false;
     return false;
   }
   grid_ = &grid;
@@ -359,142 +401,267 @@ bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& 
     disc_ = explorer_core::CellDisc::make(params_.inflationRadius(), g.resolution);
     disc_resolution_ = g.resolution;
   }
-  // Forget the previous map's dilated tiles and distances: only the tiles it touched, when the
-  // grid keeps its size; otherwise everything.
-  const int t = 1 << kTileShift;
-  if (cache_width_ == g.width && cache_height_ == g.height)
+  if (g.width != geometry_.width || g.height != geometry_.height || !masks_valid_)
   {
-    for (int ty = 0; ty < tiles_y_; ++ty)
-      for (int tx = 0; tx < tiles_x_; ++tx)
-        if (tile_state_[static_cast<std::size_t>(ty) * tiles_x_ + tx])
-          for (int y = ty * t; y < std::min(g.height, (ty + 1) * t); ++y)
-          {
-            uint32_t* row = dist_.data() + static_cast<std::size_t>(y) * g.width;
-            std::fill(row + tx * t, row + std::min(g.width, (tx + 1) * t), kNotDilated);
-          }
+    resetWavefront();
+    words_ = explorer_core::packedWords(g.width);
+    row_bits_ = row_bits;
+    const std::size_t n = static_cast<std::size_t>(words_) * g.height;
+    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &visited_, &flood_})
+      m->assign(n, 0);
+    dist_.resize(row_bits_ * g.height);  // left unwritten (see HugePageAllocator::construct)
   }
-  else
-  {
-    dist_.assign(g.size(), kNotDilated);
-    clear_.create(g.height, g.width, CV_8U);
-    cache_width_ = g.width;
-    cache_height_ = g.height;
-  }
-  reached_.clear();
-  tiles_x_ = (g.width + t - 1) >> kTileShift;
-  tiles_y_ = (g.height + t - 1) >> kTileShift;
-  tile_state_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
-
-  findFrontierCells();
-  cluster(frontiers);
+  geometry_ = g;
   return true;
 }
 
-void FrontierDetector::ensureTile(int tx, int ty)
+bool FrontierDetector::detect(const OccupancyGrid& grid, std::vector<Frontier>& frontiers, std::string& error)
 {
-  uint8_t& state = tile_state_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
-  if (state)
-    return;
-  state = 1;
-  const GridGeometry& g = grid_->geometry;
-  const int t = 1 << kTileShift;
-  const cv::Rect roi = cv::Rect(tx * t, ty * t, t, t) & cv::Rect(0, 0, g.width, g.height);
-  explorer_core::inflateRegion(*grid_, thresholds_, disc_, roi, clear_);
-  // Turn the dilation (255 / 0) into the three traversal classes, and seed the wavefront state.
-  // Border cells are blocked so that the wavefront never needs bounds checks on its neighbours.
-  const uint8_t fm = static_cast<uint8_t>(params_.free_max);
-  for (int y = roi.y; y < roi.y + roi.height; ++y)
+  frontiers.clear();
+  keys_.clear();
+  if (!prepare(grid, error))
   {
-    uint8_t* c = clear_.ptr<uint8_t>(y);
-    uint32_t* d = dist_.data() + static_cast<std::size_t>(y) * g.width;
-    const int8_t* v = grid_->data.data() + static_cast<std::size_t>(y) * g.width;
-    const bool border_row = y == 0 || y == g.height - 1;
-    for (int x = roi.x; x < roi.x + roi.width; ++x)
-    {
-      const bool free = static_cast<uint8_t>(v[x]) <= fm;
-      c[x] = !free || border_row || x == 0 || x == g.width - 1 ? 0 : (c[x] ? 2 : 1);
-      d[x] = c[x] == 0 ? kBlocked : (c[x] == 2 ? kDilatedUnreached : kClearUnreached);
-    }
+    frontier_count_ = 0;
+    return false;
   }
+  findFrontierCells();
+  cluster(frontiers);
+  masks_valid_ = true;
+  return true;
 }
 
-bool FrontierDetector::isClear(const Cell& c)
+bool FrontierDetector::update(const OccupancyGrid& grid, const cv::Rect& changed, std::vector<Frontier>& frontiers,
+                              std::string& error)
 {
-  if (!grid_ || !grid_->geometry.contains(c))
+  const GridGeometry& g = grid.geometry;
+  const bool same = masks_valid_ && g.width == geometry_.width && g.height == geometry_.height &&
+                    g.resolution == geometry_.resolution && g.origin_x == geometry_.origin_x &&
+                    g.origin_y == geometry_.origin_y;
+  if (!same || frontiers.size() != keys_.size())
+    return detect(grid, frontiers, error);
+  if (!prepare(grid, error))
+  {
+    frontiers.clear();
+    keys_.clear();
+    frontier_count_ = 0;
     return false;
-  ensureTile(c.x >> kTileShift, c.y >> kTileShift);
-  return clear_.at<uint8_t>(c.y, c.x) == 1;
+  }
+  const int w = g.width, h = g.height;
+  const cv::Rect box = changed & cv::Rect(0, 0, w, h);
+  if (box.empty())
+    return true;
+  // Free and unknown bits change only in the changed rows; the dilated obstacles within R of them,
+  // the frontier bits within max(R, 1): the masks of rows y0..y1 are redone (whole rows: a row is
+  // a few dozen words, and the result must not depend on where the change was cut).
+  const int R = disc_.radius_cells;
+  for (int y = box.y; y < box.y + box.height; ++y)
+  {
+    const std::size_t o = static_cast<std::size_t>(y) * words_;
+    explorer_core::packRow(grid.data.data() + static_cast<std::size_t>(y) * w, w, thresholds_, &free_[o],
+                           &unknown_[o], nullptr);
+  }
+  const int grow = R + 1;
+  const int y0 = std::max(0, box.y - grow), y1 = std::min(h - 1, box.y + box.height - 1 + grow);
+  const int x0 = std::max(0, box.x - grow), x1 = std::min(w - 1, box.x + box.width - 1 + grow);
+  {
+    explorer_core::InflatedRowStream inflated(grid, thresholds_, disc_);
+    for (int y = y0; y <= y1; ++y)
+      maskRow(y, inflated.row(y), false);
+  }
+  // Frontier bits changed only inside [x0, x1] x [y0, y1]; a component is affected when it has a
+  // cell in that region grown by one (8-connectivity), either before or after the change.
+  const int ax0 = std::max(0, x0 - 1), ax1 = std::min(w - 1, x1 + 1);
+  const int ay0 = std::max(0, y0 - 1), ay1 = std::min(h - 1, y1 + 1);
+  auto inRegion = [&](const Cell& c) { return c.x >= ax0 && c.x <= ax1 && c.y >= ay0 && c.y <= ay1; };
+  std::vector<uint32_t> affected;
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+  {
+    const Frontier& f = frontiers[i];
+    if (f.bbox_max.x < ax0 || f.bbox_min.x > ax1 || f.bbox_max.y < ay0 || f.bbox_min.y > ay1)
+      continue;
+    if (!affected.empty() && affected.back() == keys_[i])
+      continue;
+    if (std::any_of(f.cells.begin(), f.cells.end(), inRegion))
+      affected.push_back(keys_[i]);
+  }
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+
+  // New components through the region: flood the frontier mask (8-connected) from each of its
+  // cells there; cells in row-major order, as detect() sees them.
+  std::vector<std::pair<uint32_t, std::vector<Cell>>> comps;
+  std::vector<uint32_t> stack, members;
+  const std::ptrdiff_t rb = static_cast<std::ptrdiff_t>(row_bits_);
+  for (int y = ay0; y <= ay1; ++y)
+    for (int k = ax0 >> 6; k <= ax1 >> 6; ++k)
+    {
+      const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
+      uint64_t m = frontier_[o] & ~flood_[o];
+      if (k == ax0 >> 6)
+        m &= ~0ull << (ax0 & 63);
+      if (k == ax1 >> 6 && (ax1 & 63) != 63)
+        m &= (2ull << (ax1 & 63)) - 1;
+      for (; m; m &= m - 1)
+      {
+        const std::size_t seed = bit(k * 64 + __builtin_ctzll(m), y);
+        if (test(flood_, seed))
+          continue;  // reached by an earlier flood of this row
+        members.clear();
+        stack.assign(1, static_cast<uint32_t>(seed));
+        flood_[seed >> 6] |= 1ull << (seed & 63);
+        while (!stack.empty())
+        {
+          const uint32_t u = stack.back();
+          stack.pop_back();
+          members.push_back(u);
+          const int ux = static_cast<int>(u % row_bits_), uy = static_cast<int>(u / row_bits_);
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              const int vx = ux + dx, vy = uy + dy;
+              if ((dx == 0 && dy == 0) || vx < 0 || vy < 0 || vx >= w || vy >= h)
+                continue;
+              const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + dy * rb + dx);
+              if (test(frontier_, v) && !test(flood_, v))
+              {
+                flood_[v >> 6] |= 1ull << (v & 63);
+                stack.push_back(static_cast<uint32_t>(v));
+              }
+            }
+        }
+        std::sort(members.begin(), members.end());
+        std::vector<Cell> cells(members.size());
+        for (std::size_t i = 0; i < members.size(); ++i)
+          cells[i] = Cell{static_cast<int>(members[i] % row_bits_), static_cast<int>(members[i] / row_bits_)};
+        comps.emplace_back(members.front(), std::move(cells));
+      }
+    }
+  for (const auto& c : comps)
+    for (const Cell& cell : c.second)
+    {
+      const std::size_t b = bit(cell.x, cell.y);
+      flood_[b >> 6] &= ~(1ull << (b & 63));
+    }
+  std::sort(comps.begin(), comps.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Frontier> fresh;
+  std::vector<uint32_t> fresh_keys;
+  for (auto& c : comps)
+    emitComponent(c.second, c.first, fresh, fresh_keys);
+
+  // Merge the kept clusters (in key order) with the new ones: the order detect() gives.
+  std::vector<Frontier> merged;
+  std::vector<uint32_t> merged_keys;
+  merged.reserve(frontiers.size() + fresh.size());
+  merged_keys.reserve(merged.capacity());
+  std::size_t j = 0;
+  auto takeFresh = [&](uint32_t below) {
+    while (j < fresh.size() && fresh_keys[j] < below)
+    {
+      merged.push_back(std::move(fresh[j]));
+      merged_keys.push_back(fresh_keys[j]);
+      ++j;
+    }
+  };
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+  {
+    if (std::binary_search(affected.begin(), affected.end(), keys_[i]))
+      continue;
+    takeFresh(keys_[i]);
+    merged.push_back(std::move(frontiers[i]));
+    merged_keys.push_back(keys_[i]);
+  }
+  takeFresh(0xffffffffu);
+  for (std::size_t i = 0; i < merged.size(); ++i)
+    merged[i].id = static_cast<uint32_t>(i);
+  frontiers = std::move(merged);
+  keys_ = std::move(merged_keys);
+  return true;
+}
+
+bool FrontierDetector::isClear(const Cell& c) const
+{
+  if (!grid_ || !geometry_.contains(c))
+    return false;
+  return test(clear_, bit(c.x, c.y));
 }
 
 void FrontierDetector::resetWavefront()
 {
-  // Only the cells the last wavefront wrote: cheaper than refilling the whole grid.
-  const uint8_t* c = clear_.ptr<uint8_t>(0);
-  for (uint32_t i : reached_)
-    dist_[i] = c[i] == 2 ? kDilatedUnreached : kClearUnreached;
-  reached_.clear();
+  // Only the cells the last wavefront reached: cheaper than clearing the whole mask.
+  for (std::size_t i = 0; i < reached_.size; ++i)
+  {
+    const uint32_t b = reached_.data[i];
+    visited_[b >> 6] &= ~(1ull << (b & 63));
+  }
+  reached_.size = 0;
 }
 
 void FrontierDetector::wavefront(std::size_t start)
 {
-  const GridGeometry& g = grid_->geometry;
-  const int w = g.width;
-  const std::ptrdiff_t off[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+  const std::ptrdiff_t rb = static_cast<std::ptrdiff_t>(row_bits_);
+  const std::ptrdiff_t off[8] = {1, -1, rb, -rb, rb + 1, rb - 1, -rb + 1, -rb - 1};
   const uint32_t step[8] = {kStraight, kStraight, kStraight, kStraight, kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   // Dial's bucket queue: edge costs are at most kDiagonal, so kDiagonal + 1 buckets in a ring hold
   // every pending distance.
   constexpr std::size_t kBuckets = kDiagonal + 1;
   auto& bucket = buckets_;  // a member, so that capacity survives between updates
   for (auto& b : bucket)
-    b.clear();
-  uint8_t* clear = clear_.ptr<uint8_t>(0);
-  dist_[start] = 0;
-  reached_.push_back(static_cast<uint32_t>(start));
-  bucket[0].push_back(static_cast<uint32_t>(start));
+    b.size = 0;
+  // push_back, with the growth kept out of the loop (it is rare once capacity has built up).
+  auto push = [](detail::CellQueue& q, uint32_t c) {
+    if (__builtin_expect(q.size == q.data.size(), 0))
+      q.grow();
+    q.data[q.size++] = c;
+  };
+  uint64_t* visited = visited_.data();
+  const uint64_t* clear = clear_.data();
+  const uint64_t* dilated = dilated_.data();
+  uint32_t* dist = dist_.data();
+  auto has = [](const uint64_t* m, std::size_t b) { return (m[b >> 6] >> (b & 63)) & 1u; };
+  dist[start] = 0;
+  visited[start >> 6] |= 1ull << (start & 63);
+  push(reached_, static_cast<uint32_t>(start));
+  push(bucket[0], static_cast<uint32_t>(start));
   std::size_t pending = 1;
   for (uint32_t d = 0; pending > 0; ++d)
   {
     auto& b = bucket[d % kBuckets];
-    for (std::size_t k = 0; k < b.size(); ++k)
+    for (std::size_t k = 0; k < b.size; ++k)
     {
       // Entries are not removed when a shorter distance is found later (no decrease-key); the stale
       // copy is recognised here by its distance.
-      const uint32_t u = b[k];
-      if (dist_[u] != d)
+      const uint32_t u = b.data[k];
+      if (dist[u] != d)
         continue;  // a shorter path reached it after it was queued
+      // Clear cells are entered from anywhere, dilated free cells only on the way out of a
+      // dilated start.
+      const bool from_dilated = has(dilated, u);
       for (int j = 0; j < 8; ++j)
       {
         const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[j]);
         const uint32_t nd = d + step[j];
-        // One load decides: a distance (relax), blocked, or not yet reached.
-        uint32_t dv = dist_[v];
-        if (dv == kNotDilated)
+        if (has(visited, v))
         {
-          ensureTile(static_cast<int>(v % static_cast<std::size_t>(w)) >> kTileShift,
-                     static_cast<int>(v / static_cast<std::size_t>(w)) >> kTileShift);
-          dv = dist_[v];
-        }
-        if (dv < kFirstSpecial)
-        {
-          if (nd < dv)
+          if (nd < dist[v])
           {
-            dist_[v] = nd;
-            bucket[nd % kBuckets].push_back(static_cast<uint32_t>(v));
+            dist[v] = nd;
+            push(bucket[nd % kBuckets], static_cast<uint32_t>(v));
             ++pending;
           }
           continue;
         }
-        // Clear cells always; dilated free cells only on the way out of a dilated start.
-        if (dv == kBlocked || (dv == kDilatedUnreached && clear[u] != 2))
+        if (!has(clear, v) && !(from_dilated && has(dilated, v)))
           continue;
-        dist_[v] = nd;
-        reached_.push_back(static_cast<uint32_t>(v));
-        bucket[nd % kBuckets].push_back(static_cast<uint32_t>(v));
+        visited[v >> 6] |= 1ull << (v & 63);
+        dist[v] = nd;
+        push(reached_, static_cast<uint32_t>(v));
+        push(bucket[nd % kBuckets], static_cast<uint32_t>(v));
         ++pending;
       }
     }
-    pending -= b.size();
-    b.clear();
+    pending -= b.size;
+    b.size = 0;
   }
 }
 
@@ -540,11 +707,12 @@ ReachStatus FrontierDetector::computeReachability(const explorer_core::Pose2D& r
       const Cell c{rc.x + dx, rc.y + dy};
       if (dx * dx + dy * dy > r * r || !g.contains(c))
         continue;
-      ensureTile(c.x >> kTileShift, c.y >> kTileShift);
-      const uint8_t v = clear_.at<uint8_t>(c.y, c.x);
+      const bool is_clear = test(clear_, bit(c.x, c.y));
+      if (!is_clear && !test(dilated_, bit(c.x, c.y)))
+        continue;
       // Prefer clear cells, then dilated ones, then distance.
-      const double score = (v == 1 ? 0.0 : 1e6) + dx * dx + dy * dy;
-      if (v != 0 && score < best)
+      const double score = (is_clear ? 0.0 : 1e6) + dx * dx + dy * dy;
+      if (score < best)
       {
         best = score;
         start = c;
@@ -557,7 +725,7 @@ ReachStatus FrontierDetector::computeReachability(const explorer_core::Pose2D& r
     error = s.str();
     return ReachStatus::kPoseInObstacle;
   }
-  wavefront(g.index(start));
+  wavefront(bit(start.x, start.y));
   reach_valid_ = true;
   for (Frontier& f : frontiers)
     placeViewpoint(f);
@@ -569,39 +737,43 @@ void FrontierDetector::placeViewpoint(Frontier& f)
 {
   const GridGeometry& g = grid_->geometry;
   Cell best = f.median_cell;
-  if (dist_[g.index(best)] >= kFirstSpecial || clear_.at<uint8_t>(best.y, best.x) != 1)
+  const std::size_t mb = bit(best.x, best.y);
+  if (!test(visited_, mb) || !test(clear_, mb))
   {
-    // Nearest reachable clear cell to the median cell (Euclidean), within the search radius.
+    // Nearest reachable clear cell to the median cell (Euclidean) within the search radius, ties
+    // to the lowest row, then column; rows are scanned a word at a time.
     const int r = static_cast<int>(std::ceil(params_.viewpoint_search_radius / g.resolution));
-    // The wavefront dilates every tile it enters: no dilated tile near the cluster, no reached cell.
-    bool any_tile = false;
-    const int tx0 = std::max(0, f.median_cell.x - r) >> kTileShift, tx1 = std::min(g.width - 1, f.median_cell.x + r) >> kTileShift;
-    const int ty0 = std::max(0, f.median_cell.y - r) >> kTileShift, ty1 = std::min(g.height - 1, f.median_cell.y + r) >> kTileShift;
-    for (int ty = ty0; ty <= ty1 && !any_tile; ++ty)
-      for (int tx = tx0; tx <= tx1 && !any_tile; ++tx)
-        any_tile = tile_state_[static_cast<std::size_t>(ty) * tiles_x_ + tx] != 0;
-    if (!any_tile)
-      return;
+    const Cell m = f.median_cell;
+    const int xa = std::max(0, m.x - r), xb = std::min(g.width - 1, m.x + r);
     long best_d2 = -1;
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx)
+    for (int y = std::max(0, m.y - r); y <= std::min(g.height - 1, m.y + r); ++y)
+    {
+      const long dy = y - m.y;
+      for (int k = xa >> 6; k <= xb >> 6; ++k)
       {
-        const Cell c{f.median_cell.x + dx, f.median_cell.y + dy};
-        const long d2 = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
-        if (d2 > static_cast<long>(r) * r || !g.contains(c) || (best_d2 >= 0 && d2 >= best_d2))
-          continue;
-        if (dist_[g.index(c)] < kFirstSpecial && clear_.at<uint8_t>(c.y, c.x) == 1)
+        const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
+        uint64_t bits = visited_[o] & clear_[o];
+        if (k == xa >> 6)
+          bits &= ~0ull << (xa & 63);
+        if (k == xb >> 6 && (xb & 63) != 63)
+          bits &= (2ull << (xb & 63)) - 1;
+        for (; bits; bits &= bits - 1)
         {
+          const long dx = k * 64 + __builtin_ctzll(bits) - m.x;
+          const long d2 = dx * dx + dy * dy;
+          if (d2 > static_cast<long>(r) * r || (best_d2 >= 0 && d2 >= best_d2))
+            continue;
           best_d2 = d2;
-          best = c;
+          best = Cell{m.x + static_cast<int>(dx), y};
         }
       }
+    }
     if (best_d2 < 0)
       return;  // unreachable
   }
   f.reachable = true;
   f.viewpoint_cell = best;
-  f.path_distance = dist_[g.index(best)] * (g.resolution / kStraight);
+  f.path_distance = dist_[bit(best.x, best.y)] * (g.resolution / kStraight);
   f.viewpoint.x = g.cellCenterX(best.x);
   f.viewpoint.y = g.cellCenterY(best.y);
   // Face the frontier: along its normal when standing on it, else towards its median cell.
@@ -615,10 +787,10 @@ void FrontierDetector::placeViewpoint(Frontier& f)
 
 double FrontierDetector::pathDistance(const Cell& c) const
 {
-  if (!reach_valid_ || !grid_ || !grid_->geometry.contains(c))
+  if (!reach_valid_ || !grid_ || !geometry_.contains(c))
     return -1.0;
-  const uint32_t d = dist_[grid_->geometry.index(c)];
-  return d >= kFirstSpecial ? -1.0 : d * (grid_->geometry.resolution / kStraight);
+  const std::size_t b = bit(c.x, c.y);
+  return test(visited_, b) ? dist_[b] * (geometry_.resolution / kStraight) : -1.0;
 }
 
 void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)

@@ -4,7 +4,9 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "explorer_core/grid.h"
@@ -28,6 +30,18 @@ struct HugePageAllocator
   HugePageAllocator(const HugePageAllocator<U>&) {}
   T* allocate(std::size_t n);
   void deallocate(T* p, std::size_t) { std::free(p); }
+  /// Default-initialisation: resize() leaves new elements of a trivial type unwritten, so a large
+  /// array costs nothing until it is used.
+  template <class U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const { return true; }
   template <class U>
@@ -39,6 +53,14 @@ T* HugePageAllocator<T>::allocate(std::size_t n)
 {
   return static_cast<T*>(allocateHuge(n * sizeof(T)));
 }
+
+/// A growable array of cell indices whose push stays inline (the wavefront's queues).
+struct CellQueue
+{
+  std::vector<uint32_t> data;
+  std::size_t size{0};
+  void grow();
+};
 }  // namespace detail
 
 /**
@@ -100,11 +122,14 @@ const char* toString(ReachStatus s);
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
  *     the distinct unknown cells that are not hidden behind an obstacle.
  *
- * Cost: detection is one branch-free pass over the grid (vectorised by the compiler), followed by
- * work proportional to the number of frontier cells: rows are packed 64 cells to a word
- * (explorer_core/bit_rows.h), so the 3x3 unknown test and the disc dilation of obstacles are a few
- * word operations per 64 cells. For the wavefront, obstacles are dilated lazily per 64x64 tile,
- * for the tiles it visits, so it costs O(reachable free cells).
+ * Cost: detection is one pass over the grid that packs each row 64 cells to a word
+ * (explorer_core/bit_rows.h) and derives, a few word operations per 64 cells, the packed
+ * frontier, clear and dilated-free masks of the whole grid (the 3x3 unknown test is separable, the
+ * disc dilation is the OR of horizontally dilated rows); labelling and the rest are proportional
+ * to the frontier cells. The wavefront reads the packed masks and writes distances only for the
+ * cells it reaches, so it costs O(reachable free cells) and no per-cell initialisation.
+ * update() redoes the masks for the rows a change can affect and re-labels only the clusters
+ * that touch it, with a result identical to detect() on the new grid.
  * Cells on the grid's border are never traversed (so neighbours need no bounds checks).
  */
 class FrontierDetector
@@ -121,8 +146,20 @@ public:
    */
   bool detect(const explorer_core::OccupancyGrid& grid, std::vector<Frontier>& frontiers, std::string& error);
 
-  /// Frontier cells found by the last detect(), before clustering and size filtering.
-  std::size_t frontierCellCount() const { return frontier_cells_.size(); }
+  /**
+   * Incremental detect(): `grid` differs from the previous detect()/update() grid only inside
+   * `changed` (grid cells, clipped to the grid; empty: no change) and has the same geometry;
+   * `frontiers` is the vector that call filled, unmodified. Redoes the packed masks of the rows
+   * within the dilation radius + 1 of the change, and re-labels, re-splits and re-places only the
+   * clusters that touch that region; the others are kept. The result equals detect(grid) exactly
+   * (same clusters, order, ids and viewpoints). Falls back to detect() when the geometry differs
+   * or there is no previous result. The grid is kept by reference, as for detect().
+   */
+  bool update(const explorer_core::OccupancyGrid& grid, const cv::Rect& changed, std::vector<Frontier>& frontiers,
+              std::string& error);
+
+  /// Frontier cells found by the last detect() or update(), before clustering and size filtering.
+  std::size_t frontierCellCount() const { return frontier_count_; }
 
   /**
    * Steps 3-4: wavefront from `robot` (map frame) over the last detect()'s grid; fills reachable,
@@ -139,18 +176,24 @@ public:
   double pathDistance(const explorer_core::Cell& c) const;
 
   /// Cells the last wavefront reached (its cost is proportional to this).
-  std::size_t reachedCells() const { return reached_.size(); }
+  std::size_t reachedCells() const { return reached_.size; }
 
-  /// True when the cell is free and outside the dilated obstacles (computed on demand).
-  bool isClear(const explorer_core::Cell& c);
+  /// True when the cell is free, outside the dilated obstacles and not on the grid's border.
+  bool isClear(const explorer_core::Cell& c) const;
 
   const FrontierParams& params() const { return params_; }
 
 private:
+  /// Bit index of a cell in the packed masks (rows padded to whole words).
+  std::size_t bit(int x, int y) const { return static_cast<std::size_t>(y) * row_bits_ + static_cast<std::size_t>(x); }
+  static bool test(const std::vector<uint64_t>& m, std::size_t b) { return (m[b >> 6] >> (b & 63)) & 1u; }
+  bool prepare(const explorer_core::OccupancyGrid& grid, std::string& error);
+  void maskRow(int y, const uint64_t* inflated, bool collect);
   void findFrontierCells();
-  void cluster(std::vector<Frontier>& frontiers) const;
+  void cluster(std::vector<Frontier>& frontiers);
+  void emitComponent(std::vector<explorer_core::Cell>& cells, uint32_t key, std::vector<Frontier>& out,
+                     std::vector<uint32_t>& keys) const;
   void splitAndEmit(std::vector<explorer_core::Cell>& cells, std::vector<Frontier>& out) const;
-  void ensureTile(int tx, int ty);
   void resetWavefront();
   void wavefront(std::size_t start);
   void placeViewpoint(Frontier& f);
@@ -161,30 +204,32 @@ private:
   explorer_core::CellDisc disc_;
   double disc_resolution_{0.0};  ///< resolution disc_ was made for
   const explorer_core::OccupancyGrid* grid_{nullptr};
+  explorer_core::GridGeometry geometry_;  ///< of the grid the masks and keys_ were made for
+  bool masks_valid_{false};
 
-  std::vector<explorer_core::Cell> frontier_cells_;  ///< frontier cells in row-major order
+  std::vector<explorer_core::Cell> frontier_cells_;  ///< scratch of detect(): frontier cells, row-major
+  std::size_t frontier_count_{0};
+  std::vector<uint32_t> keys_;  ///< per emitted frontier: bit index of its component's first cell
+  std::vector<uint32_t> scratch_parent_, scratch_comp_, scratch_count_, scratch_first_;  ///< of cluster()
 
-  // Lazily dilated obstacles: tile_state_[t] != 0 once the tile's cells of clear_ and dist_ are set.
-  static constexpr int kTileShift = 6;
-  int tiles_x_{0};
-  int tiles_y_{0};
-  std::vector<uint8_t> tile_state_;
-  cv::Mat clear_;  ///< CV_8U per cell of a dilated tile: 0 blocked (not free), 1 clear, 2 free but dilated
+  // Packed masks of the whole grid, row_bits_ bits a row (bit(x, y)).
+  int words_{0};               ///< 64-bit words a row
+  std::size_t row_bits_{0};    ///< words_ * 64
+  std::vector<uint64_t> free_;      ///< free cells
+  std::vector<uint64_t> unknown_;   ///< unknown cells
+  std::vector<uint64_t> frontier_;  ///< frontier cells
+  std::vector<uint64_t> clear_;     ///< free, outside the dilated obstacles, not on the border
+  std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
+  std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
+  std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
 
-  // Wavefront state per cell, in one array so that relaxing a neighbour is one load: a distance
-  // in steps of kStraight (one cell) and kDiagonal, or one of the special values below.
+  // Wavefront: a distance in steps of kStraight (one cell) and kDiagonal per reached cell, indexed
+  // like the masks; only entries whose visited_ bit is set are meaningful (no initialisation).
   static constexpr uint32_t kStraight = 10;
   static constexpr uint32_t kDiagonal = 14;
-  static constexpr uint32_t kFirstSpecial = 0xfffffff0u;      ///< distances are below this
-  static constexpr uint32_t kClearUnreached = 0xfffffff0u;    ///< clear, not reached yet
-  static constexpr uint32_t kDilatedUnreached = 0xfffffff1u;  ///< free but dilated, not reached
-  static constexpr uint32_t kBlocked = 0xfffffff2u;           ///< not free (or on the border)
-  static constexpr uint32_t kNotDilated = 0xfffffff3u;        ///< the cell's tile is not dilated yet
   std::vector<uint32_t, detail::HugePageAllocator<uint32_t>> dist_;
-  int cache_width_{0};  ///< grid size dist_ and clear_ were made for
-  int cache_height_{0};
-  std::array<std::vector<uint32_t>, kDiagonal + 1> buckets_;  ///< Dial's queue, one bucket per distance mod 15
-  std::vector<uint32_t> reached_;  ///< cells whose dist_ was set, to reset them cheaply
+  std::array<detail::CellQueue, kDiagonal + 1> buckets_;  ///< Dial's queue, one bucket per distance mod 15
+  detail::CellQueue reached_;  ///< bit indices of the reached cells, to reset visited_ cheaply
   bool reach_valid_{false};
 
   std::vector<uint32_t> gain_stamp_;  ///< per cell of the sensor window: last viewpoint that counted it

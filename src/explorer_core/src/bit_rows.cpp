@@ -3,65 +3,156 @@
 #include <algorithm>
 #include <cstring>
 
-#if defined(__SSE2__)
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 namespace explorer_core
 {
+namespace
+{
+/// The last, partial word of a row (and every word where no vector path applies).
+inline void packWordScalar(const int8_t* row, int x0, int n, uint8_t fm, int8_t om, uint64_t& f, uint64_t& o)
+{
+  f = o = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const int8_t v = row[x0 + i];
+    f |= static_cast<uint64_t>(static_cast<uint8_t>(v) <= fm) << i;
+    o |= static_cast<uint64_t>(v >= om) << i;
+  }
+}
+
+inline void store(int k, uint64_t f, uint64_t o, uint64_t valid, uint64_t* free_bits, uint64_t* unknown_bits,
+                  uint64_t* occupied_bits)
+{
+  if (free_bits)
+    free_bits[k] = f;
+  if (occupied_bits)
+    occupied_bits[k] = o;
+  if (unknown_bits)
+    unknown_bits[k] = ~(f | o) & valid;
+}
+
+// Free: unsigned v <= free_max (negative values wrap above 127); occupied: signed v >= occupied_min.
+// One kernel per instruction set, chosen once at run time; each packs the whole 64-cell words of a
+// row and returns how many it did.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512bw"))) int packWordsAvx512(const int8_t* row, int full, uint8_t fm, int8_t om,
+                                                       uint64_t* free_bits, uint64_t* unknown_bits,
+                                                       uint64_t* occupied_bits)
+{
+  const __m512i vfm = _mm512_set1_epi8(static_cast<char>(fm));
+  const __m512i vom = _mm512_set1_epi8(static_cast<char>(om));
+  for (int k = 0; k < full; ++k)
+  {
+    const __m512i v = _mm512_loadu_si512(reinterpret_cast<const void*>(row + 64 * k));
+    const uint64_t f = _mm512_cmple_epu8_mask(v, vfm);
+    const uint64_t o = _mm512_cmpge_epi8_mask(v, vom);
+    store(k, f, o, ~0ull, free_bits, unknown_bits, occupied_bits);
+  }
+  return full;
+}
+
+__attribute__((target("avx2"))) int packWordsAvx2(const int8_t* row, int full, uint8_t fm, int8_t om,
+                                                 uint64_t* free_bits, uint64_t* unknown_bits, uint64_t* occupied_bits)
+{
+  const __m256i vfm = _mm256_set1_epi8(static_cast<char>(fm));
+  const __m256i vom = _mm256_set1_epi8(static_cast<char>(om - 1));
+  for (int k = 0; k < full; ++k)
+  {
+    uint64_t f = 0, o = 0;
+    for (int q = 0; q < 2; ++q)
+    {
+      const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + 64 * k + 32 * q));
+      const __m256i isf = _mm256_cmpeq_epi8(_mm256_min_epu8(v, vfm), v);
+      const __m256i iso = _mm256_cmpgt_epi8(v, vom);
+      f |= static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(isf))) << (32 * q);
+      o |= static_cast<uint64_t>(static_cast<uint32_t>(_mm256_movemask_epi8(iso))) << (32 * q);
+    }
+    store(k, f, o, ~0ull, free_bits, unknown_bits, occupied_bits);
+  }
+  return full;
+}
+#endif
+
+int packWordsSse2(const int8_t* row, int full, uint8_t fm, int8_t om, uint64_t* free_bits, uint64_t* unknown_bits,
+                  uint64_t* occupied_bits)
+{
+#if defined(__SSE2__)
+  const __m128i vfm = _mm_set1_epi8(static_cast<char>(fm));
+  const __m128i vom = _mm_set1_epi8(static_cast<char>(om - 1));
+  for (int k = 0; k < full; ++k)
+  {
+    uint64_t f = 0, o = 0;
+    for (int q = 0; q < 4; ++q)
+    {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + 64 * k + 16 * q));
+      const __m128i isf = _mm_cmpeq_epi8(_mm_min_epu8(v, vfm), v);
+      const __m128i iso = _mm_cmpgt_epi8(v, vom);
+      f |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(isf))) << (16 * q);
+      o |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(iso))) << (16 * q);
+    }
+    store(k, f, o, ~0ull, free_bits, unknown_bits, occupied_bits);
+  }
+  return full;
+#else
+  (void)row, (void)full, (void)fm, (void)om, (void)free_bits, (void)unknown_bits, (void)occupied_bits;
+  return 0;
+#endif
+}
+
+using PackWords = int (*)(const int8_t*, int, uint8_t, int8_t, uint64_t*, uint64_t*, uint64_t*);
+
+PackWords choosePackWords()
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512bw"))
+    return packWordsAvx512;
+  if (__builtin_cpu_supports("avx2"))
+    return packWordsAvx2;
+#endif
+  return packWordsSse2;
+}
+}  // namespace
+
 void packRow(const int8_t* row, int width, const OccupancyThresholds& t, uint64_t* free_bits, uint64_t* unknown_bits,
              uint64_t* occupied_bits)
 {
+  static const PackWords pack_words = choosePackWords();
   const int words = packedWords(width);
   const uint8_t fm = static_cast<uint8_t>(t.free_max);
   const int8_t om = static_cast<int8_t>(t.occupied_min);
-  for (int k = 0; k < words; ++k)
+  // om - 1 must not wrap in the SSE2/AVX2 kernels (signed compare against om - 1).
+  const int done = om > -128 ? pack_words(row, width / 64, fm, om, free_bits, unknown_bits, occupied_bits) : 0;
+  for (int k = done; k < words; ++k)
   {
     const int x0 = k * 64;
-    uint64_t f = 0, o = 0, valid;
-    int x = x0;
-#if defined(__SSE2__)
-    if (x0 + 64 <= width)
-    {
-      // Free: unsigned v <= free_max (negative values wrap above 127); occupied: signed v >= om.
-      const __m128i vfm = _mm_set1_epi8(static_cast<char>(fm));
-      const __m128i vom = _mm_set1_epi8(static_cast<char>(om - 1));
-      for (int q = 0; q < 4; ++q)
-      {
-        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x0 + 16 * q));
-        const __m128i isf = _mm_cmpeq_epi8(_mm_min_epu8(v, vfm), v);
-        const __m128i iso = _mm_cmpgt_epi8(v, vom);
-        f |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(isf))) << (16 * q);
-        o |= static_cast<uint64_t>(static_cast<uint16_t>(_mm_movemask_epi8(iso))) << (16 * q);
-      }
-      x = x0 + 64;
-    }
-#endif
-    for (; x < std::min(width, x0 + 64); ++x)
-    {
-      const int8_t v = row[x];
-      f |= static_cast<uint64_t>(static_cast<uint8_t>(v) <= fm) << (x - x0);
-      o |= static_cast<uint64_t>(v >= om) << (x - x0);
-    }
     const int n = std::min(64, width - x0);
-    valid = n == 64 ? ~0ull : ((1ull << n) - 1);
-    if (free_bits)
-      free_bits[k] = f;
-    if (occupied_bits)
-      occupied_bits[k] = o;
-    if (unknown_bits)
-      unknown_bits[k] = ~(f | o) & valid;
+    uint64_t f, o;
+    packWordScalar(row, x0, n, fm, om, f, o);
+    store(k, f, o, n == 64 ? ~0ull : ((1ull << n) - 1), free_bits, unknown_bits, occupied_bits);
   }
 }
 
 void dilateRowBits(const uint64_t* in, int words, uint64_t* out)
 {
-  for (int k = 0; k < words; ++k)
+  if (words <= 0)
+    return;
+  if (words == 1)
   {
-    const uint64_t prev = k > 0 ? in[k - 1] : 0;
-    const uint64_t next = k + 1 < words ? in[k + 1] : 0;
-    out[k] = in[k] | (in[k] << 1) | (prev >> 63) | (in[k] >> 1) | (next << 63);
+    out[0] = in[0] | (in[0] << 1) | (in[0] >> 1);
+    return;
   }
+  // The ends apart, so that the middle loop has no branch and vectorises.
+  out[0] = in[0] | (in[0] << 1) | (in[0] >> 1) | (in[1] << 63);
+  for (int k = 1; k + 1 < words; ++k)
+    out[k] = in[k] | (in[k] << 1) | (in[k - 1] >> 63) | (in[k] >> 1) | (in[k + 1] << 63);
+  const int e = words - 1;
+  out[e] = in[e] | (in[e] << 1) | (in[e - 1] >> 63) | (in[e] >> 1);
 }
 
 InflatedRowStream::InflatedRowStream(const OccupancyGrid& grid, const OccupancyThresholds& thresholds,

@@ -53,6 +53,52 @@ TEST(PackRow, MatchesThresholdsForEveryValueAndWidth)
   }
 }
 
+TEST(PackRow, EveryByteValueAndThresholdsOnWideRows)
+{
+  // Wide rows go through the vector kernels (the best the CPU offers), their tails through the
+  // scalar code; both must agree with OccupancyThresholds for every byte, valid or not.
+  const unsigned seed = 99;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> byte(-128, 127);
+  for (const OccupancyThresholds t : {OccupancyThresholds{25, 65}, OccupancyThresholds{0, 100},
+                                      OccupancyThresholds{50, 51}, OccupancyThresholds{100, 100}})
+    for (int width : {256, 4000, 4033})
+    {
+      std::vector<int8_t> row(width);
+      for (int x = 0; x < width; ++x)
+        row[x] = static_cast<int8_t>(x < 256 ? x - 128 : byte(rng));
+      std::vector<uint64_t> f(explorer_core::packedWords(width)), u(f.size()), o(f.size());
+      explorer_core::packRow(row.data(), width, t, f.data(), u.data(), o.data());
+      for (int x = 0; x < width; ++x)
+      {
+        ASSERT_EQ(bit(f.data(), x), t.isFree(row[x])) << "seed " << seed << " width " << width << " x " << x;
+        ASSERT_EQ(bit(u.data(), x), t.isUnknown(row[x])) << "seed " << seed << " width " << width << " x " << x;
+        ASSERT_EQ(bit(o.data(), x), t.isOccupied(row[x])) << "seed " << seed << " width " << width << " x " << x;
+      }
+      for (int x = width; x < 64 * static_cast<int>(f.size()); ++x)
+        ASSERT_FALSE(bit(f.data(), x) || bit(u.data(), x) || bit(o.data(), x)) << "padding bit " << x;
+    }
+}
+
+TEST(DilateRowBits, MatchesPerCellDilation)
+{
+  const unsigned seed = 5;
+  std::mt19937_64 rng(seed);
+  for (int words : {1, 2, 3, 63})
+  {
+    std::vector<uint64_t> in(words), out(words);
+    for (auto& w : in)
+      w = rng() & rng();  // sparse-ish bits
+    explorer_core::dilateRowBits(in.data(), words, out.data());
+    const int n = 64 * words;
+    for (int x = 0; x < n; ++x)
+    {
+      const bool want = bit(in.data(), x) || (x > 0 && bit(in.data(), x - 1)) || (x + 1 < n && bit(in.data(), x + 1));
+      ASSERT_EQ(bit(out.data(), x), want) << "seed " << seed << " words " << words << " x " << x;
+    }
+  }
+}
+
 TEST(InflatedRowStream, MatchesInflate)
 {
   const unsigned seed = 4242;

@@ -66,55 +66,72 @@ FrontierDetector::FrontierDetector(const FrontierParams& params) : params_(param
   thresholds_ = params_.thresholds();
 }
 
+const uint64_t* FrontierDetector::dilatedUnknown(int y)
+{
+  // Rows are asked for in increasing order (y - 1, y, y + 1 for row y), so a ring of three
+  // dilates each row once.
+  const int slot = y % 3;
+  uint64_t* out = unknown_h_.data() + static_cast<std::size_t>(slot) * words_;
+  if (unknown_h_row_[slot] != y)
+  {
+    explorer_core::dilateRowBits(unknown_.data() + static_cast<std::size_t>(y) * words_, words_, out);
+    unknown_h_row_[slot] = y;
+  }
+  return out;
+}
+
 void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
 {
   const int w = geometry_.width;
   const int h = geometry_.height;
   const int words = words_;
   const std::size_t o = static_cast<std::size_t>(y) * words;
-  const uint64_t* fr = free_.data() + o;
-  const uint64_t* same = unknown_.data() + o;
-  const uint64_t* above = y + 1 < h ? unknown_.data() + o + words : nullptr;
-  const uint64_t* below = y > 0 ? unknown_.data() + o - words : nullptr;
-  // A 1x3 horizontal dilation of word k of a packed row (the 3x3 kernel is separable).
-  auto dil = [words](const uint64_t* r, int k) {
-    const uint64_t prev = k > 0 ? r[k - 1] : 0, next = k + 1 < words ? r[k + 1] : 0;
-    return r[k] | (r[k] << 1) | (prev >> 63) | (r[k] >> 1) | (next << 63);
-  };
+  // A free cell with an unknown cell in its 3x3 (8) or cross (4) neighbourhood: the 3x3 kernel is
+  // separable, so it is the OR of the three rows' 1x3 dilations.
   const bool eight = params_.neighbourhood == 8;
-  const bool border_row = y == 0 || y == h - 1;
-  const int last_word = (w - 1) >> 6;
-  const uint64_t last_bit = 1ull << ((w - 1) & 63);
-  uint64_t* fo = frontier_.data() + o;
-  uint64_t* co = clear_.data() + o;
-  uint64_t* dout = dilated_.data() + o;
+  const uint64_t* zero = zero_row_.data();
+  const uint64_t* same = dilatedUnknown(y);
+  const uint64_t* above = y + 1 >= h ? zero : (eight ? dilatedUnknown(y + 1) : unknown_.data() + o + words);
+  const uint64_t* below = y == 0 ? zero : (eight ? dilatedUnknown(y - 1) : unknown_.data() + o - words);
+  const uint64_t* __restrict fr = free_.data() + o;
+  uint64_t* __restrict fo = frontier_.data() + o;
+  uint64_t* __restrict co = clear_.data() + o;
+  uint64_t* __restrict dout = dilated_.data() + o;
   long count = 0;
+  if (!collect)  // update(): the frontier count follows the rows that are redone
+    for (int k = 0; k < words; ++k)
+      count -= __builtin_popcountll(fo[k]);
   for (int k = 0; k < words; ++k)
   {
-    uint64_t near_unknown = dil(same, k);
-    if (above)
-      near_unknown |= eight ? dil(above, k) : above[k];
-    if (below)
-      near_unknown |= eight ? dil(below, k) : below[k];
     const uint64_t f = fr[k];
     const uint64_t infl = inflated[k];
-    const uint64_t front = f & near_unknown & ~infl;
-    // Border cells are never traversed: the wavefront's neighbours then need no bounds checks.
-    uint64_t border = border_row ? 0 : ~0ull;
-    if (k == 0)
-      border &= ~1ull;
-    if (k == last_word)
-      border &= ~last_bit;
-    if (collect)
-      for (uint64_t m = front; m; m &= m - 1)
-        frontier_cells_.push_back(Cell{k * 64 + __builtin_ctzll(m), y});
-    else if (front != fo[k])
-      count += __builtin_popcountll(front) - __builtin_popcountll(fo[k]);
-    fo[k] = front;
-    co[k] = f & ~infl & border;
-    dout[k] = f & infl & border;
+    fo[k] = f & (same[k] | above[k] | below[k]) & ~infl;
+    co[k] = f & ~infl;
+    dout[k] = f & infl;
   }
-  frontier_count_ = static_cast<std::size_t>(static_cast<long>(frontier_count_) + count);
+  // Border cells are never traversed: the wavefront's neighbours then need no bounds checks.
+  if (y == 0 || y == h - 1)
+  {
+    std::fill(co, co + words, 0);
+    std::fill(dout, dout + words, 0);
+  }
+  const uint64_t last_bit = 1ull << ((w - 1) & 63);
+  co[0] &= ~1ull;
+  dout[0] &= ~1ull;
+  co[(w - 1) >> 6] &= ~last_bit;
+  dout[(w - 1) >> 6] &= ~last_bit;
+  if (collect)
+  {
+    for (int k = 0; k < words; ++k)
+      for (uint64_t m = fo[k]; m; m &= m - 1)
+        frontier_cells_.push_back(Cell{k * 64 + __builtin_ctzll(m), y});
+  }
+  else
+  {
+    for (int k = 0; k < words; ++k)
+      count += __builtin_popcountll(fo[k]);
+    frontier_count_ = static_cast<std::size_t>(static_cast<long>(frontier_count_) + count);
+  }
 }
 
 void FrontierDetector::findFrontierCells()
@@ -128,6 +145,7 @@ void FrontierDetector::findFrontierCells()
   // test needs row y + 1).
   explorer_core::InflatedRowStream inflated(*grid_, thresholds_, disc_);
   const int lag = std::max(1, inflated.radius());
+  unknown_h_row_.fill(-1);
   std::vector<uint64_t> occ(words_);
   for (int r = 0; r < h + lag; ++r)
   {
@@ -410,6 +428,8 @@ bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
     for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &visited_, &flood_})
       m->assign(n, 0);
     dist_.resize(row_bits_ * g.height);  // left unwritten (see HugePageAllocator::construct)
+    unknown_h_.assign(3 * static_cast<std::size_t>(words_), 0);
+    zero_row_.assign(words_, 0);
   }
   geometry_ = g;
   return true;
@@ -465,6 +485,7 @@ bool FrontierDetector::update(const OccupancyGrid& grid, const cv::Rect& changed
   const int x0 = std::max(0, box.x - grow), x1 = std::min(w - 1, box.x + box.width - 1 + grow);
   {
     explorer_core::InflatedRowStream inflated(grid, thresholds_, disc_);
+    unknown_h_row_.fill(-1);
     for (int y = y0; y <= y1; ++y)
       maskRow(y, inflated.row(y), false);
   }

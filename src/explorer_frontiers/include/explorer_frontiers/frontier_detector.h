@@ -188,6 +188,7 @@ private:
   std::size_t bit(int x, int y) const { return static_cast<std::size_t>(y) * row_bits_ + static_cast<std::size_t>(x); }
   static bool test(const std::vector<uint64_t>& m, std::size_t b) { return (m[b >> 6] >> (b & 63)) & 1u; }
   bool prepare(const explorer_core::OccupancyGrid& grid, std::string& error);
+  const uint64_t* dilatedUnknown(int y);
   void maskRow(int y, const uint64_t* inflated, bool collect);
   void findFrontierCells();
   void cluster(std::vector<Frontier>& frontiers);
@@ -222,6 +223,9 @@ private:
   std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
   std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
   std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
+  std::vector<uint64_t> unknown_h_;  ///< ring of 3 rows of unknown_ dilated by one cell horizontally
+  std::array<int, 3> unknown_h_row_{{-1, -1, -1}};  ///< the row in each ring slot
+  std::vector<uint64_t> zero_row_;
 
   // Wavefront: a distance in steps of kStraight (one cell) and kDiagonal per reached cell, indexed
   // like the masks; only entries whose visited_ bit is set are meaningful (no initialisation).

@@ -49,12 +49,14 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t detector selection params)
+  foreach(t detector incremental selection params)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()
   target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE
     FRONTIERS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_compile_definitions(${PROJECT_NAME}_test_incremental PRIVATE
+    FRONTIERS_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../maps")
   add_rostest_gtest(test_frontier_nodelet test/frontier_nodelet.test test/test_frontier_nodelet.cpp)
   target_link_libraries(test_frontier_nodelet ${catkin_LIBRARIES})
   add_dependencies(test_frontier_nodelet ${catkin_EXPORTED_TARGETS})

@@ -1,7 +1,54 @@
 #include "explorer_frontiers/frontier_pipeline.h"
 
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
 namespace explorer_frontiers
 {
+namespace
+{
+bool sameGeometry(const explorer_core::GridGeometry& a, const explorer_core::GridGeometry& b)
+{
+  return a.width == b.width && a.height == b.height && a.resolution == b.resolution && a.origin_x == b.origin_x &&
+         a.origin_y == b.origin_y;
+}
+}  // namespace
+
+cv::Rect changedRegion(const explorer_core::OccupancyGrid& before, const explorer_core::OccupancyGrid& after)
+{
+  const explorer_core::GridGeometry& g = before.geometry;
+  if (!sameGeometry(g, after.geometry) || before.data.size() != g.size() || after.data.size() != g.size())
+    throw std::invalid_argument("frontiers: changedRegion of grids " + g.describe() + " and " +
+                                after.geometry.describe() + " of different geometry");
+  const std::size_t w = static_cast<std::size_t>(g.width);
+  const int8_t* a = before.data.data();
+  const int8_t* b = after.data.data();
+  int x0 = g.width, x1 = -1, y0 = -1, y1 = -1;
+  for (int y = 0; y < g.height; ++y)
+  {
+    const int8_t* ra = a + y * w;
+    const int8_t* rb = b + y * w;
+    if (std::memcmp(ra, rb, w) == 0)
+      continue;
+    if (y0 < 0)
+      y0 = y;
+    y1 = y;
+    // Columns: only what can still widen the box is compared.
+    int x = 0;
+    while (x < x0 && ra[x] == rb[x])
+      ++x;
+    x0 = std::min(x0, x);
+    int e = g.width - 1;
+    while (e > x1 && ra[e] == rb[e])
+      --e;
+    x1 = std::max(x1, e);
+  }
+  if (y0 < 0)
+    return cv::Rect();
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
 FrontierPipeline::FrontierPipeline(const FrontierParams& params)
   : params_(params), detector_(params), selector_(params)
 {
@@ -9,8 +56,19 @@ FrontierPipeline::FrontierPipeline(const FrontierParams& params)
 
 bool FrontierPipeline::setMap(explorer_core::OccupancyGrid grid, std::string& error)
 {
-  grid_ = std::move(grid);
-  has_map_ = detector_.detect(grid_, clusters_, error);
+  last_incremental_ = false;
+  if (has_map_ && grid.valid() && sameGeometry(grid.geometry, grid_.geometry))
+  {
+    const cv::Rect changed = changedRegion(grid_, grid);
+    grid_ = std::move(grid);
+    has_map_ = detector_.update(grid_, changed, clusters_, error);
+    last_incremental_ = has_map_;
+  }
+  else
+  {
+    grid_ = std::move(grid);
+    has_map_ = detector_.detect(grid_, clusters_, error);
+  }
   if (!has_map_)
     clusters_.clear();
   return has_map_;

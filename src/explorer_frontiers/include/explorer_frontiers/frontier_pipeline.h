@@ -22,6 +22,14 @@ struct FrontierResult
 };
 
 /**
+ * Bounding box (grid cells) of the cells whose value differs between two grids of the same
+ * geometry; empty when they are equal. Reads both grids once (row-wise compares, so a band of
+ * unchanged rows costs a memcmp).
+ * @throws std::invalid_argument when the geometries differ
+ */
+cv::Rect changedRegion(const explorer_core::OccupancyGrid& before, const explorer_core::OccupancyGrid& after);
+
+/**
  * Owns the latest map, its frontier clusters (detected once per map) and the selection state
  * (blacklist, hysteresis), so that a new robot pose or a request costs only the wavefront, the
  * gain of reachable viewpoints and the ranking.
@@ -32,9 +40,16 @@ public:
   /// @throws std::invalid_argument when params.validate() fails
   explicit FrontierPipeline(const FrontierParams& params);
 
-  /// Replaces the map and detects its frontiers. An invalid grid is refused (false, `error`) and
-  /// leaves no map, so that update() reports kNoMap rather than trusting stale data.
+  /**
+   * Replaces the map and detects its frontiers. A grid of the same geometry (size, resolution,
+   * origin) as the current one is diffed against it and only the changed region is redone
+   * (FrontierDetector::update, exactly the full result); a new size or origin (the map grew or
+   * shifted) is detected from scratch. An invalid grid is refused (false, `error`) and leaves no
+   * map, so that update() reports kNoMap rather than trusting stale data.
+   */
   bool setMap(explorer_core::OccupancyGrid grid, std::string& error);
+  /// True when the last successful setMap() was incremental.
+  bool lastSetMapIncremental() const { return last_incremental_; }
   bool hasMap() const { return has_map_; }
   const explorer_core::OccupancyGrid& grid() const { return grid_; }
   /// Clusters of the current map before reachability (viewpoints at their median cells).
@@ -52,6 +67,7 @@ private:
   FrontierSelector selector_;
   explorer_core::OccupancyGrid grid_;
   bool has_map_{false};
+  bool last_incremental_{false};
   std::vector<Frontier> clusters_;
 };
 

@@ -4,9 +4,12 @@
 //
 // Builds N x N grids (N = 1000, 2000, 4000) by tiling the map's image and cropping, puts the robot
 // on the clear cell nearest the centre of the first tile, and times (a) detection + clustering +
-// viewpoints and (b) the whole update: (a) + wavefront reachability + gain + selection.
+// viewpoints and (b) the whole update: (a) + wavefront reachability + gain + selection; at 4000,
+// also (c) the incremental update for a scan-sized change (a 12 m x 12 m box revealed) as the
+// nodelet runs it: diff against the last grid + FrontierDetector::update, and (c) + (b)'s rest.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -17,6 +20,7 @@
 #include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
 #include "explorer_frontiers/frontier_detector.h"
+#include "explorer_frontiers/frontier_pipeline.h"
 #include "explorer_frontiers/frontier_selection.h"
 #include "explorer_frontiers/params_yaml.h"
 
@@ -130,6 +134,70 @@ Figures run(const OccupancyGrid& grid, const FrontierParams& p, const explorer_c
     f.reachable += fr.reachable;
   return f;
 }
+struct Incremental
+{
+  double setmap_ms{0}, diff_ms{0}, update_ms{0};
+  std::size_t clusters{0};
+};
+
+/// A scan-sized change on the N x N grid: each trial reveals a 12 m x 12 m box of the true map
+/// that was unknown, centred 1 m further along x than the last (a robot driving). Timed: what the
+/// nodelet does with the new grid, FrontierPipeline::setMap (diff against the last grid +
+/// incremental update); then, for the whole update, reachability, gain and selection on top.
+Incremental runIncremental(const OccupancyGrid& truth, const FrontierParams& p, const explorer_core::Pose2D& robot,
+                           const Cell& start, int trials)
+{
+  const auto& g = truth.geometry;
+  const int side = static_cast<int>(std::lround(12.0 / g.resolution));
+  const int step = static_cast<int>(std::lround(1.0 / g.resolution));
+  FrontierPipeline pipe(p);
+  std::string error;
+  std::vector<double> setmap, diff, update;
+  OccupancyGrid before = truth;
+  Incremental out;
+  if (!pipe.setMap(truth, error))
+  {
+    std::fprintf(stderr, "bench_frontiers: %s\n", error.c_str());
+    std::exit(1);
+  }
+  for (int k = 0; k < trials + 1; ++k)
+  {
+    const int cx = start.x + (k % 40) * step, cy = start.y;
+    const cv::Rect box = cv::Rect(cx - side / 2, cy - side / 2, side, side) & cv::Rect(0, 0, g.width, g.height);
+    for (int y = box.y; y < box.y + box.height; ++y)
+      std::fill(before.data.begin() + static_cast<std::ptrdiff_t>(y) * g.width + box.x,
+                before.data.begin() + static_cast<std::ptrdiff_t>(y) * g.width + box.x + box.width, explorer_core::kUnknown);
+    if (!pipe.setMap(before, error))  // untimed: the map before the scan
+      std::exit(1);
+    OccupancyGrid after = truth;  // the copy the nodelet's message conversion makes
+    const double t0 = nowMs();
+    const cv::Rect changed = changedRegion(before, after);
+    const double t1 = nowMs();
+    if (!pipe.setMap(std::move(after), error) || !pipe.lastSetMapIncremental())
+    {
+      std::fprintf(stderr, "bench_frontiers: incremental setMap failed: %s\n", error.c_str());
+      std::exit(1);
+    }
+    const double t2 = nowMs();
+    const FrontierResult r = pipe.update(robot, 0.0);
+    const double t3 = nowMs();
+    for (int y = box.y; y < box.y + box.height; ++y)  // restore for the next trial
+      std::copy(truth.data.begin() + static_cast<std::ptrdiff_t>(y) * g.width + box.x,
+                truth.data.begin() + static_cast<std::ptrdiff_t>(y) * g.width + box.x + box.width,
+                before.data.begin() + static_cast<std::ptrdiff_t>(y) * g.width + box.x);
+    (void)changed;
+    if (k == 0)
+      continue;
+    diff.push_back(t1 - t0);
+    setmap.push_back(t2 - t1);
+    update.push_back(t3 - t1);
+    out.clusters = r.frontiers.size();
+  }
+  out.setmap_ms = median(setmap);
+  out.diff_ms = median(diff);
+  out.update_ms = median(update);
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -206,6 +274,14 @@ int main(int argc, char** argv)
     std::printf("frontiers_%d_ms=%.2f\n", n, f.detect_ms);
     if (n == 4000 || scaling)
       std::printf("frontiers_update_%d_ms=%.2f\n", n, f.update_ms);
+    if (n == 4000)
+    {
+      const Incremental inc = runIncremental(grid, params, robot, rc, trials);
+      std::printf("frontiers_incremental_%d_ms=%.2f\nfrontiers_incremental_update_%d_ms=%.2f\n", n, inc.setmap_ms, n,
+                  inc.update_ms);
+      if (scaling)
+        std::printf("incremental_diff_%d_ms=%.2f\n", n, inc.diff_ms);
+    }
     std::printf("clusters_%d=%zu\nfrontier_cells_%d=%zu\n", n, f.clusters, n, f.cells);
     if (scaling)
       std::printf("reach_%d_ms=%.2f\nreachable_clusters_%d=%zu\nreached_cells_%d=%zu\n", n, f.reach_ms, n, f.reachable,

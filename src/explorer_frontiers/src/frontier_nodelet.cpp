@@ -1,6 +1,7 @@
 // ROS interface of explorer_frontiers: map + tf in, ranked frontiers and RViz markers out.
 //
-//   subscribes  map (nav_msgs/OccupancyGrid)            tf map_frame -> base_frame
+//   subscribes  map (nav_msgs/OccupancyGrid; a map of the last one's geometry is updated only where
+//               it changed)                             tf map_frame -> base_frame
 //   publishes   ~frontiers (explorer_msgs/FrontierArray) ~markers (visualization_msgs/MarkerArray)
 //   services    ~get_frontiers (explorer_msgs/GetFrontiers): ranked list for the robot's pose now
 //               ~blacklist (explorer_msgs/BlacklistGoal): exclude (or clear) a region around a goal
@@ -134,11 +135,18 @@ private:
     map_header_ = msg->header;
     if (map_header_.frame_id.empty())
       map_header_.frame_id = map_frame_;
+    // Same size, resolution and origin as the last map: only the region that changed is redone
+    // (the result equals a full detection); otherwise (the map grew or moved) a full detection.
+    const ros::WallTime t_map = ros::WallTime::now();
     if (!pipeline_->setMap(std::move(grid), error))
     {
       NODELET_WARN_THROTTLE(5.0, "frontiers: dropping map: %s", error.c_str());
       return;
     }
+    NODELET_DEBUG("frontiers: %s detection on a %dx%d map: %zu frontier cells, %zu clusters, %.2f ms",
+                  pipeline_->lastSetMapIncremental() ? "incremental" : "full", msg->info.width, msg->info.height,
+                  pipeline_->frontierCellCount(), pipeline_->clusters().size(),
+                  (ros::WallTime::now() - t_map).toSec() * 1e3);
     explorer_msgs::FrontierArray out;
     if (!computeLocked(out, error))
       NODELET_WARN_THROTTLE(5.0, "%s", error.c_str());

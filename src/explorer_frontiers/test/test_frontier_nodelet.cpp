@@ -1,5 +1,6 @@
 // rostest of FrontierNodelet: publishes a synthetic map and a static tf, then checks that the
-// FrontierArray holds the expected frontiers and that ~get_frontiers and ~blacklist answer.
+// FrontierArray holds the expected frontiers, that ~get_frontiers and ~blacklist answer, and that a
+// changed map of the same geometry (the incremental path) gives the new frontiers.
 #include <explorer_msgs/BlacklistGoal.h>
 #include <explorer_msgs/FrontierArray.h>
 #include <explorer_msgs/GetFrontiers.h>
@@ -178,6 +179,31 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   ASSERT_TRUE(get.call(g));
   EXPECT_TRUE(g.response.success) << g.response.message;
   EXPECT_EQ(g.response.frontiers.selected, 0);
+
+  // The same map with the middle wall opened (same geometry: updated where it changed): one
+  // frontier row across both rooms, x 5..114, and every frontier now reachable.
+  nav_msgs::OccupancyGrid opened = makeMap();
+  for (int y = 1; y < 54; ++y)
+    for (int x = 59; x <= 60; ++x)
+      opened.data[y * kW + x] = 12;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_.reset();
+  }
+  map_pub_.publish(opened);
+  explorer_msgs::FrontierArray::ConstPtr after;
+  for (int i = 0; i < 100 && !after; ++i)
+  {
+    ros::WallDuration(0.1).sleep();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (last_ && last_->frontier_cells != 100u)
+      after = last_;
+  }
+  ASSERT_TRUE(after) << "no FrontierArray for the changed map";
+  EXPECT_EQ(after->frontier_cells, 110u);
+  ASSERT_FALSE(after->frontiers.empty());
+  for (const auto& f : after->frontiers)
+    EXPECT_TRUE(f.reachable) << "frontier at x " << f.centroid.x;
 }
 }  // namespace
 

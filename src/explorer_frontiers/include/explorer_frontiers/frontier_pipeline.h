@@ -50,6 +50,8 @@ public:
   bool setMap(explorer_core::OccupancyGrid grid, std::string& error);
   /// True when the last successful setMap() was incremental.
   bool lastSetMapIncremental() const { return last_incremental_; }
+  /// Frontier cells of the current map, before clustering.
+  std::size_t frontierCellCount() const { return detector_.frontierCellCount(); }
   bool hasMap() const { return has_map_; }
   const explorer_core::OccupancyGrid& grid() const { return grid_; }
   /// Clusters of the current map before reachability (viewpoints at their median cells).

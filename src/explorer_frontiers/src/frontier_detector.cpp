@@ -657,7 +657,9 @@ void FrontierDetector::wavefront(std::size_t start)
         continue;  // a shorter path reached it after it was queued
       // Clear cells are entered from anywhere, dilated free cells only on the way out of a
       // dilated start.
-      const bool from_dilated = has(dilated, u);
+      // Every queued cell is clear or dilated free (the start is one or the other), so "not clear"
+      // is "dilated": one mask fewer to read per cell.
+      const bool from_dilated = !has(clear, u);
       for (int j = 0; j < 8; ++j)
       {
         const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[j]);

@@ -855,7 +855,8 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   result.stats.lower_bound = req.use_goal_heading ? tool.distance(start, goal)
                                                   : dubinsDistanceToPoint(start, goal.x, goal.y, P.turning_radius);
   PostProcessor post{tool, rule, step};
-  std::mt19937 shortcut_rng(static_cast<std::uint32_t>(P.seed) * 2654435761u + 17u);
+  const int query_seed = req.seed >= 0 ? req.seed : P.seed;
+  std::mt19937 shortcut_rng(static_cast<std::uint32_t>(query_seed) * 2654435761u + 17u);
 
   // Post-processing shared by the final path and the benchmark checkpoints.
   auto postProcess = [&](std::vector<Pose2D> w, bool finish, Clock::time_point deadline) {
@@ -916,7 +917,7 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
                    guidePoses(g, retractGuide(rule, grid_path, P.clearance(), kGuideExtraClearance)), goal,
                    req.use_goal_heading, [&] { return elapsed() > kChainBudgetShare * budget; }));
   }
-  const auto seed = static_cast<std::uint_fast32_t>(P.seed);
+  const auto seed = static_cast<std::uint_fast32_t>(query_seed);
   const double guide_bias = P.guide_bias;
   space->setStateSamplerAllocator([cells, g, seed, guide, guide_bias, chain](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<FreeCellSampler>(s, cells, g, seed * 7919u + 1u, guide, guide_bias, chain);

@@ -335,6 +335,9 @@ private:
     req.start = robot;
     req.goal = goal_;
     req.use_goal_heading = node_.use_goal_heading;
+    // Every query of a run gets the next seed: a replan or a retried goal is another tree, not the
+    // same failure again, and a run stays reproducible.
+    req.seed = planner_->params().seed + static_cast<int>(queries_++);
     const PlanResult r = planner_->plan(req);
     publishDiagnostics(r);
     if (r.status == PlanStatus::kSuccess)
@@ -517,7 +520,8 @@ private:
   std::vector<explorer_core::Pose2D> path_;
   std::size_t progress_{0};
   ros::Time path_stamp_;
-  ros::Time controller_failed_since_;  ///< zero unless the controller reports FAILED
+  ros::Time controller_failed_since_;
+  unsigned queries_{0};  ///< move_base queries planned so far (their seeds)  ///< zero unless the controller reports FAILED
   int replan_failures_{0};
 };
 

@@ -525,6 +525,33 @@ TEST(DubinsPlanner, EarlyStopNearLowerBound)
   EXPECT_LE(r.stats.final_length, 1.05 * r.stats.lower_bound + 1e-9);
 }
 
+TEST(DubinsPlanner, ARequestSeedGivesAnotherTreeReproducibly)
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  PlannerParams p = testParams(1);
+  p.max_iterations = 300;
+  DubinsPlanner planner(p);
+  planner.setMap(grid);
+  PlanRequest req;
+  req.start = {2.0, 1.0, 0.0};
+  req.goal = {6.0, 1.0, 0.0};
+  req.use_goal_heading = false;
+  const PlanResult base = planner.plan(req);
+  req.seed = 1;  // the params' own seed: the same tree
+  const PlanResult same = planner.plan(req);
+  EXPECT_EQ(same.stats.tree_nodes, base.stats.tree_nodes);
+  EXPECT_DOUBLE_EQ(same.stats.cost, base.stats.cost);
+  req.seed = 2;
+  const PlanResult other = planner.plan(req);
+  const PlanResult other_again = planner.plan(req);
+  EXPECT_EQ(other.stats.tree_nodes, other_again.stats.tree_nodes);
+  EXPECT_DOUBLE_EQ(other.stats.cost, other_again.stats.cost);
+  EXPECT_TRUE(other.stats.tree_nodes != base.stats.tree_nodes || other.stats.cost != base.stats.cost)
+      << "seed 2 gave seed 1's tree";
+}
+
 TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
 {
   // Around a wall, where the Dubins lower bound (the straight line) is far below any path: early

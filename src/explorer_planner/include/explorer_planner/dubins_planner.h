@@ -38,6 +38,9 @@ struct PlanRequest
   double time_budget{0.0};      ///< [s]; <= 0: params.time_budget
   int max_iterations{0};        ///< <= 0: params.max_iterations
   double early_stop_ratio{-1};  ///< < 0: params.early_stop_ratio
+  /// RNG seed of this query; < 0: params.seed. The same request with the same seed gives the same
+  /// tree; a caller that retries a failed query passes another seed to get another tree.
+  int seed{-1};
   /// Benchmark hooks: the post-processed length of the best tree path after these iteration counts
   /// and at these elapsed times [s] is reported in PlanResult::checkpoints (the budget must cover them).
   std::vector<int> iteration_checkpoints;

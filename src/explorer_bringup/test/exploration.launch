@@ -17,6 +17,7 @@
   <arg name="min_known_growth" default="1.0"/>
   <arg name="expect_unreachable_frontier" default="false"/>
   <arg name="return_to_start" default="false"/>
+  <arg name="min_sim_time" default="0" doc="[sim s] the exploration must last at least this long (faults injected)"/>
   <arg name="time_limit" default="600" doc="[wall s]"/>
   <arg name="results_dir" default="$(optenv ROS_HOME /tmp)/explorer_tests/$(arg name)"/>
 
@@ -50,6 +51,7 @@
     <param name="min_known_growth" value="$(arg min_known_growth)"/>
     <param name="expect_unreachable_frontier" value="$(arg expect_unreachable_frontier)"/>
     <param name="expect_return" value="$(arg return_to_start)"/>
+    <param name="min_sim_time" value="$(arg min_sim_time)"/>
     <param name="wall_timeout" value="$(eval arg('time_limit') - 20)"/>
   </test>
 </launch>

@@ -14,6 +14,7 @@
 //                      must know as free (done mode)
 //   robot_radius       [m] for the reachable free area
 //   max_sim_time       [s] the exploration must end within this much sim time (done mode)
+//   min_sim_time       [s] ... and last at least this long (the faults injected are over by then)
 //   watch_time         [sim s] how long to watch in progress mode
 //   min_distance       [m] the robot must have travelled at least this far
 //   min_known_growth   [m2] the known area must have grown by this much after grow_after [sim s]
@@ -207,6 +208,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
   EXPECT_TRUE(outcome_ok) << "outcome " << done.outcome << " not in {" << param("expected_outcomes", "complete")
                           << "}";
   EXPECT_LE(done.elapsed_time, param("max_sim_time", 1800.0));
+  EXPECT_GE(done.elapsed_time, param("min_sim_time", 0.0)) << "ended before the injected faults were over";
 
   // The results folder, as documented for explore_sim.launch, written by this run.
   for (const char* file : { "/map.pgm", "/map.yaml", "/summary.yaml", "/coverage.csv", "/path.csv" })

@@ -8,8 +8,7 @@ occupied_min: 65
 
 # Detection: obstacles dilated by robot_radius + inflation_margin; a free cell with an unknown
 # neighbour (4 or 8) outside the dilated obstacles is a frontier cell.
-inflation_margin: 0.15       # [m] the planner's safety_margin (0.10) + one cell: every viewpoint stays a valid goal
-                             # for the planner as the map firms up (walls shift by a cell)
+inflation_margin: 0.10       # [m] = the planner's safety_margin: frontier reachability is the planner's
 neighbourhood: 8
 
 # Clustering (8-connected) and viewpoints.

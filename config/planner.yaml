@@ -8,6 +8,7 @@ unknown_policy: free         # free | forbidden | near_start
 unknown_start_radius: 0.5    # [m] near_start: unknown allowed this close to the start
 start_escape_radius: 1.0     # [m] clearance relaxed to the start's own within this radius of the start (out of a slot beside a desk)
 goal_tolerance: 0.1          # [m] goal position tolerance
+goal_search_radius: 0.3      # [m] an invalid goal (too close to a wall) moves to the nearest valid position this close
 goal_bias: 0.05              # RRT* goal sampling probability
 range: 3.0                   # [m] RRT* maximum extension (long edges cross rooms; checks skip open space)
 rewire_factor: 1.1           # RRT* k-nearest rewiring factor (>= 1)

@@ -66,6 +66,18 @@ double param(const std::string& name, double fallback)
   return v;
 }
 
+/// A boolean parameter (roslaunch turns value="true" into a bool; a string "true" is accepted too).
+bool flag(const std::string& name, bool fallback)
+{
+  bool b = fallback;
+  if (ros::param::get("~" + name, b))
+    return b;
+  std::string v;
+  if (ros::param::get("~" + name, v))
+    return v == "true";
+  return fallback;
+}
+
 /// The test's start, to tell this run's results from an earlier run's in the same folder.
 const std::time_t kTestStart = std::time(nullptr);
 
@@ -167,7 +179,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
 {
   const std::string world_yaml = param("world", std::string());
   const std::string results = param("results_dir", std::string());
-  const bool expect_done = param("expect_done", std::string("true")) == "true";
+  const bool expect_done = flag("expect_done", true);
   const double wall_timeout = param("wall_timeout", 600.0);
   ASSERT_FALSE(world_yaml.empty()) << "~world not set";
   ASSERT_FALSE(results.empty()) << "~results_dir not set";
@@ -258,7 +270,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
               known_free, reachable);
   EXPECT_GE(coverage, param("min_coverage", 0.95));
 
-  if (param("expect_return", std::string("false")) == "true")
+  if (flag("expect_return", false))
   {
     // return_to_start: the last pose of path.csv (sim_time_s,x,y,yaw) is back at the start.
     std::ifstream path_csv(results + "/path.csv");
@@ -272,7 +284,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
         << "ended at (" << x << ", " << y << "), not back at the start";
   }
 
-  if (param("expect_unreachable_frontier", std::string("false")) == "true")
+  if (flag("expect_unreachable_frontier", false))
   {
     // A frontier was seen that the robot cannot reach: it is reported, and was never a goal.
     std::size_t unreachable = 0;

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -839,19 +840,48 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     result.message = "planner: start " + fmtPose(req.start) + " " + start_problem;
     return result;
   }
+  PlanRequest moved;  // the request with its goal moved to a valid position, when it had to be
   const std::string goal_problem = poseProblem(rule, req.goal, P.clearance());
   if (!goal_problem.empty())
   {
-    result.status = PlanStatus::kGoalInvalid;
-    result.message = "planner: goal " + fmtPose(req.goal) + " " + goal_problem;
-    return result;
+    // The nearest valid cell centre within goal_search_radius, if any.
+    std::optional<Pose2D> nearest;
+    if (P.goal_search_radius > 0.0 && std::isfinite(req.goal.x) && std::isfinite(req.goal.y))
+    {
+      const int reach = static_cast<int>(std::ceil(P.goal_search_radius / g.resolution));
+      const auto centre = g.worldToCell(req.goal.x, req.goal.y);
+      double best = P.goal_search_radius;
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx)
+        {
+          const Pose2D p{g.cellCenterX(centre.x + dx), g.cellCenterY(centre.y + dy), req.goal.yaw};
+          const double d = std::hypot(p.x - req.goal.x, p.y - req.goal.y);
+          if (d <= best && poseProblem(rule, p, P.clearance()).empty())
+          {
+            best = d;
+            nearest = p;
+          }
+        }
+    }
+    if (!nearest)
+    {
+      result.status = PlanStatus::kGoalInvalid;
+      result.message = "planner: goal " + fmtPose(req.goal) + " " + goal_problem +
+                       (P.goal_search_radius > 0.0 ? " (no valid position within goal_search_radius)" : "");
+      return result;
+    }
+    moved = req;
+    moved.goal = *nearest;
+    result.goal_moved = true;
+    result.message = "planner: goal " + fmtPose(req.goal) + " " + goal_problem + "; moved to " + fmtPose(*nearest);
   }
+  const PlanRequest& q = result.goal_moved ? moved : req;
 
   DubinsTool tool(P.turning_radius);
   // Edge checks and output poses share one spacing: at most path_spacing and half a cell.
   const double step = std::min(P.path_spacing, 0.5 * g.resolution);
   const Pose2D start{req.start.x, req.start.y, explorer_core::normalizeAngle(req.start.yaw)};
-  const Pose2D goal{req.goal.x, req.goal.y, explorer_core::normalizeAngle(req.goal.yaw)};
+  const Pose2D goal{q.goal.x, q.goal.y, explorer_core::normalizeAngle(q.goal.yaw)};
   result.stats.lower_bound = req.use_goal_heading ? tool.distance(start, goal)
                                                   : dubinsDistanceToPoint(start, goal.x, goal.y, P.turning_radius);
   PostProcessor post{tool, rule, step};
@@ -1086,6 +1116,8 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     s << std::fixed << "planner: " << (exact ? "path" : "partial path (goal not reached)") << " of "
       << result.stats.final_length << " m (lower bound " << result.stats.lower_bound << " m) after "
       << result.stats.iterations << " iterations";
+    if (result.goal_moved)
+      s << " to the goal moved to " << fmtPose(goal);
     result.message = s.str();
   }
   result.stats.planning_time = elapsed();

@@ -80,6 +80,8 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "start_escape_radius", start_escape_radius, "must be >= 0");
   if (!positive(goal_tolerance))
     return refuse(why, "goal_tolerance", goal_tolerance, "must be > 0");
+  if (!(goal_search_radius >= 0.0 && goal_search_radius <= 5.0))
+    return refuse(why, "goal_search_radius", goal_search_radius, "must be in [0, 5] m");
   if (!(goal_bias >= 0.0 && goal_bias < 1.0))
     return refuse(why, "goal_bias", goal_bias, "must be in [0, 1)");
   if (!positive(range))

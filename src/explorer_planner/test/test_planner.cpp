@@ -552,6 +552,43 @@ TEST(DubinsPlanner, ARequestSeedGivesAnotherTreeReproducibly)
       << "seed 2 gave seed 1's tree";
 }
 
+TEST(DubinsPlanner, AGoalTooCloseToAWallIsMovedWithinTheSearchRadius)
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 5.0, 0.0, 5.2, 6.0);  // a wall at x = 5.0
+  PlannerParams p = testParams(1);
+  PlanRequest req;
+  req.start = {1.0, 3.0, 0.0};
+  req.goal = {4.85, 3.0, 0.0};  // 0.15 m from the wall: clearance 0.277 m is required
+  req.use_goal_heading = false;
+  {
+    DubinsPlanner refusing(p);
+    refusing.setMap(grid);
+    const PlanResult r = refusing.plan(req);
+    EXPECT_EQ(r.status, PlanStatus::kGoalInvalid) << r.message;
+  }
+  p.goal_search_radius = 0.3;
+  DubinsPlanner planner(p);
+  planner.setMap(grid);
+  const PlanResult r = planner.plan(req);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_TRUE(r.goal_moved);
+  expectDrivable(planner, r, 1);
+  const Pose2D end = r.path.back();
+  // The nearest valid position: 0.277 m from the wall face, about 0.13 m back from the goal.
+  EXPECT_LE(std::hypot(end.x - req.goal.x, end.y - req.goal.y), 0.3 + p.goal_tolerance);
+  EXPECT_LT(end.x, 5.0 - p.clearance() + 0.06);
+  EXPECT_NE(r.message.find("moved to"), std::string::npos) << r.message;
+
+  // Nothing valid within the radius (the goal inside the wall's thickness and beyond): refused.
+  req.goal = {5.1, 3.0, 0.0};
+  p.goal_search_radius = 0.1;
+  DubinsPlanner small(p);
+  small.setMap(grid);
+  EXPECT_EQ(small.plan(req).status, PlanStatus::kGoalInvalid);
+}
+
 TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
 {
   // Around a wall, where the Dubins lower bound (the straight line) is far below any path: early

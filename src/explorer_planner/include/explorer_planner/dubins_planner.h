@@ -80,6 +80,9 @@ struct PlanResult
   /// for kNoSolution with a partial path towards the goal.
   std::vector<explorer_core::Pose2D> path;
   bool partial{false};
+  /// The goal was invalid and was moved to the nearest valid position within goal_search_radius
+  /// (message says from where to where); the path ends there.
+  bool goal_moved{false};
   /// Dubins waypoints after post-processing (consecutive ones joined by the shortest forward Dubins curve).
   std::vector<explorer_core::Pose2D> waypoints;
   /// RRT* tree edges (parent, child) for display.

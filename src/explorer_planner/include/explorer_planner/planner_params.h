@@ -32,6 +32,9 @@ struct PlannerParams
   /// [m] of the start the required clearance is relaxed to the start's own, so the robot can leave.
   double start_escape_radius{0.3};
   double goal_tolerance{0.1};      ///< goal position tolerance [m]
+  /// A goal that is invalid (too close to an obstacle, in one, in forbidden unknown) is moved to the
+  /// nearest valid position within this radius [m] (move_base's planner tolerance); 0: refused.
+  double goal_search_radius{0.0};
 
   // RRT* (Karaman & Frazzoli 2011) as OMPL implements it.
   double goal_bias{0.05};          ///< probability of sampling the goal
@@ -84,6 +87,7 @@ void readParams(PlannerParams& p, Get&& get)
   get("unknown_start_radius", p.unknown_start_radius);
   get("start_escape_radius", p.start_escape_radius);
   get("goal_tolerance", p.goal_tolerance);
+  get("goal_search_radius", p.goal_search_radius);
   get("goal_bias", p.goal_bias);
   get("range", p.range);
   get("rewire_factor", p.rewire_factor);

@@ -69,6 +69,15 @@ def plot(results):
     meta = yaml.safe_load(open(os.path.join(results, "map.yaml")))
     img = read_pgm(os.path.join(results, meta["image"]))
     res, (ox, oy) = meta["resolution"], meta["origin"][:2]
+    # Crop to the known part (a grown map keeps wide unknown margins), 1 m around it.
+    known = np.argwhere(img != 205)
+    if known.size:
+        pad = int(round(1.0 / res))
+        r0, c0 = np.maximum(known.min(axis=0) - pad, 0)
+        r1, c1 = np.minimum(known.max(axis=0) + pad + 1, img.shape)
+        oy += (img.shape[0] - r1) * res  # image row 0 is the top (max y)
+        ox += c0 * res
+        img = img[r0:r1, c0:c1]
     extent = [ox, ox + img.shape[1] * res, oy, oy + img.shape[0] * res]
     fig, ax = plt.subplots(figsize=(8, 8 * img.shape[0] / max(img.shape[1], 1) + 0.5))
     ax.imshow(img, cmap="gray", vmin=0, vmax=255, extent=extent, origin="upper")

@@ -821,6 +821,26 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   if (!grid_)
     return;
   const GridGeometry& g = grid_->geometry;
+  // Every viewpoint is a cell centre, so each ray visits the same cells relative to its start:
+  // the traversal (explorer_core::traverseCells, as castRay does it) is done once per resolution,
+  // and each viewpoint only walks the offsets.
+  if (gain_resolution_ != g.resolution)
+  {
+    gain_resolution_ = g.resolution;
+    gain_offsets_.clear();
+    gain_ray_end_.clear();
+    const double len = params_.sensor_range / g.resolution;
+    for (int k = 0; k < params_.gain_rays; ++k)
+    {
+      const double angle = 2.0 * M_PI * k / params_.gain_rays;
+      explorer_core::traverseCells(0.5, 0.5, 0.5 + std::cos(angle) * len, 0.5 + std::sin(angle) * len,
+                                   [&](int cx, int cy, double) {
+                                     gain_offsets_.push_back(Cell{cx, cy});
+                                     return true;
+                                   });
+      gain_ray_end_.push_back(gain_offsets_.size());
+    }
+  }
   // Distinct unknown cells: stamp a window of the sensor's reach around each viewpoint. Rays
   // overlap near the origin, so counting traversed cells would overweight the first metre; a
   // generation counter avoids clearing the window between viewpoints.
@@ -828,6 +848,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   const int side = 2 * r + 1;
   gain_stamp_.assign(static_cast<std::size_t>(side) * side, 0);
   gain_generation_ = 0;
+  const int8_t* data = grid_->data.data();
   for (Frontier& f : frontiers)
   {
     f.information_gain = 0.0;
@@ -836,13 +857,17 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
     const uint32_t gen = ++gain_generation_;
     const Cell o = f.viewpoint_cell;
     std::size_t count = 0;
-    for (int k = 0; k < params_.gain_rays; ++k)
+    std::size_t i = 0;
+    for (const std::size_t end : gain_ray_end_)
     {
-      const double angle = 2.0 * M_PI * k / params_.gain_rays;
-      explorer_core::castRay(g, f.viewpoint.x, f.viewpoint.y, angle, params_.sensor_range, [&](int cx, int cy) {
-        const int8_t v = grid_->at(cx, cy);
+      for (; i < end; ++i)
+      {
+        const int cx = o.x + gain_offsets_[i].x, cy = o.y + gain_offsets_[i].y;
+        if (!g.contains(cx, cy))
+          break;  // the ray leaves the grid
+        const int8_t v = data[g.index(cx, cy)];
         if (thresholds_.isOccupied(v))
-          return true;
+          break;
         if (thresholds_.isUnknown(v))
         {
           const int wx = cx - o.x + r, wy = cy - o.y + r;
@@ -856,8 +881,8 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
             }
           }
         }
-        return false;
-      });
+      }
+      i = end;
     }
     f.information_gain = static_cast<double>(count);
   }

@@ -238,6 +238,9 @@ private:
 
   std::vector<uint32_t> gain_stamp_;  ///< per cell of the sensor window: last viewpoint that counted it
   uint32_t gain_generation_{0};
+  std::vector<explorer_core::Cell> gain_offsets_;  ///< cells of every gain ray, relative to the start cell
+  std::vector<std::size_t> gain_ray_end_;          ///< end of each ray in gain_offsets_
+  double gain_resolution_{0.0};                    ///< resolution the offsets were made for
 };
 
 }  // namespace explorer_frontiers

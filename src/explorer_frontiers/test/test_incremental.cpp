@@ -133,13 +133,14 @@ Pose2D clearPose(FrontierDetector& d, const OccupancyGrid& g, std::mt19937& rng)
   return {g.geometry.cellCenterX(g.geometry.width / 2), g.geometry.cellCenterY(g.geometry.height / 2), 0.0};
 }
 
-void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, int steps)
+void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, int steps,
+                      FrontierParams p = FrontierParams{})
 {
-  SCOPED_TRACE("map " + map + ", seed " + std::to_string(seed) + ", neighbourhood " + std::to_string(neighbourhood));
+  SCOPED_TRACE("map " + map + ", seed " + std::to_string(seed) + ", neighbourhood " + std::to_string(neighbourhood) +
+               ", dilation " + std::to_string(p.inflationRadius()) + " m");
   const OccupancyGrid truth = loadMap(map);
   ASSERT_FALSE(truth.data.empty());
   std::mt19937 rng(seed);
-  FrontierParams p;
   p.neighbourhood = neighbourhood;
   FrontierDetector inc(p), full(p);
   OccupancyGrid grid = withHoles(truth, rng, 60);
@@ -198,6 +199,18 @@ TEST(IncrementalUpdate, EqualsFullDetectionOnARealSlamMapUnderRandomEdits)
 TEST(IncrementalUpdate, EqualsFullDetectionWithTheFourNeighbourhood)
 {
   checkRandomEdits("willow_2010.yaml", 4, 37, 40);
+}
+
+TEST(IncrementalUpdate, EqualsFullDetectionWithOtherDilationRadii)
+{
+  FrontierParams wide;  // 0.277 m: 5 cells at 0.05 m, and longer minimum clusters
+  wide.inflation_margin = 0.10;
+  wide.min_frontier_length = 0.5;
+  checkRandomEdits("office.yaml", 8, 41, 30, wide);
+  FrontierParams none;  // a dilation radius of 0 cells
+  none.robot_radius = 0.01;
+  none.inflation_margin = 0.0;
+  checkRandomEdits("office.yaml", 8, 43, 30, none);
 }
 
 TEST(IncrementalUpdate, NoChangeKeepsTheResult)

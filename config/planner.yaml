@@ -15,7 +15,7 @@ max_iterations: 1000         # RRT* stops at max_iterations ...
 time_budget: 0.5             # [s] ... or at the time budget, whichever first
 early_stop_ratio: 0.02       # stop once the cost is within 2% of the Dubins lower bound (0: never)
 seed: 1                      # RNG seed (reproducible queries)
-guide_bias: 0.5              # half the samples near the grid shortest path, heading along it (doors)
+guide_bias: 0.5              # grid A* guide: first samples along it (doors, mazes), then half the samples near it
 start_headings: 8            # tree roots at 8 headings on the start (the robot turns in place first)
 shortcut_attempts: 150       # random Dubins shortcuts after vertex reduction
 path_spacing: 0.05           # [m] spacing of the published poses

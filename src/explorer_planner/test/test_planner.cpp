@@ -49,6 +49,25 @@ void addBorder(OccupancyGrid& grid)
   fillRect(grid, W - 0.05, 0, W, H);
 }
 
+/// 8 x 6 m room with a border; a wall from y = 0 to 4.5 m at x = 4 m, the gap above it.
+OccupancyGrid wallRoom()
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  return grid;
+}
+
+/// From the left of wallRoom()'s wall to the right of it, goal heading free.
+PlanRequest aroundTheWall()
+{
+  PlanRequest req;
+  req.start = {2.0, 1.0, 0.0};
+  req.goal = {6.0, 1.0, 0.0};
+  req.use_goal_heading = false;
+  return req;
+}
+
 PlannerParams testParams(int seed)
 {
   PlannerParams p;
@@ -157,20 +176,14 @@ TEST(DubinsPlanner, FreeSpaceMatchesAnalyticDubinsDistance)
 
 TEST(DubinsPlanner, GoalBehindWallIsReachedAroundIt)
 {
-  // 8 x 6 m room; a wall from y = 0 to 4.5 m at x = 4 m, the gap above it.
-  OccupancyGrid grid = emptyGrid(8, 6);
-  addBorder(grid);
-  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  OccupancyGrid grid = wallRoom();
   int successes = 0;
   const int runs = 10;
   for (int seed = 1; seed <= runs; ++seed)
   {
     DubinsPlanner planner(testParams(seed));
     planner.setMap(grid);
-    PlanRequest req;
-    req.start = {2.0, 1.0, 0.0};
-    req.goal = {6.0, 1.0, 0.0};
-    req.use_goal_heading = false;
+    const PlanRequest req = aroundTheWall();
     const PlanResult r = planner.plan(req);
     if (r.status != PlanStatus::kSuccess)
       continue;
@@ -472,9 +485,7 @@ TEST(DubinsPlanner, TimeBudgetHoldsAndSeedsReproduce)
 {
   // The budget: a huge iteration count must stop on time (checked loosely; tests never assert
   // wall-clock figures, but a budget that is ignored would run for minutes here).
-  OccupancyGrid grid = emptyGrid(8, 6);
-  addBorder(grid);
-  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  OccupancyGrid grid = wallRoom();
   PlannerParams p = testParams(5);
   p.early_stop_ratio = 0.0;
   DubinsPlanner planner(p);
@@ -527,17 +538,12 @@ TEST(DubinsPlanner, EarlyStopNearLowerBound)
 
 TEST(DubinsPlanner, ARequestSeedGivesAnotherTreeReproducibly)
 {
-  OccupancyGrid grid = emptyGrid(8, 6);
-  addBorder(grid);
-  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  OccupancyGrid grid = wallRoom();
   PlannerParams p = testParams(1);
   p.max_iterations = 300;
   DubinsPlanner planner(p);
   planner.setMap(grid);
-  PlanRequest req;
-  req.start = {2.0, 1.0, 0.0};
-  req.goal = {6.0, 1.0, 0.0};
-  req.use_goal_heading = false;
+  PlanRequest req = aroundTheWall();
   const PlanResult base = planner.plan(req);
   req.seed = 1;  // the params' own seed: the same tree
   const PlanResult same = planner.plan(req);
@@ -593,16 +599,11 @@ TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
 {
   // Around a wall, where the Dubins lower bound (the straight line) is far below any path: early
   // stopping by ratio never triggers, so without improve_iterations the planner runs to the limit.
-  OccupancyGrid grid = emptyGrid(8, 6);
-  addBorder(grid);
-  fillRect(grid, 3.9, 0.0, 4.1, 4.5);
+  OccupancyGrid grid = wallRoom();
   PlannerParams p = testParams(3);
   p.early_stop_ratio = 0.0;
   p.max_iterations = 3000;
-  PlanRequest req;
-  req.start = {2.0, 1.0, 0.0};
-  req.goal = {6.0, 1.0, 0.0};
-  req.use_goal_heading = false;
+  PlanRequest req = aroundTheWall();
   DubinsPlanner full(p);
   full.setMap(grid);
   const PlanResult a = full.plan(req);

@@ -195,8 +195,6 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   {
     // Frontiers that failed recently and are still there: not complete. Blacklisted places that
     // have been explored since (no frontier left there) do not count, nor exhausted ones.
-    if (exhausted_frontiers_ > 0 && !ever_had_frontiers_)
-      ever_had_frontiers_ = true;
     Outcome o = Outcome::kComplete;
     if (excluded_here + in.blacklisted_frontiers > 0)
     {

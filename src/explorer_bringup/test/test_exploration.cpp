@@ -33,11 +33,12 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <queue>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
+
+#include <opencv2/imgproc.hpp>
 
 #include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
@@ -98,28 +99,14 @@ cv::Mat reachableFree(const explorer_core::OccupancyGrid& world, double x, doubl
   const auto& g = world.geometry;
   const cv::Mat obstacles = explorer_core::obstacleMask(world, th, true);
   const cv::Mat clear = ~explorer_core::inflate(obstacles, robot_radius, g.resolution);
-  cv::Mat centres = cv::Mat::zeros(g.height, g.width, CV_8U);
   *count = 0;
   const auto start = g.worldToCell(x, y);
   if (!g.contains(start) || !clear.at<uint8_t>(start.y, start.x))
-    return centres;
-  std::queue<explorer_core::Cell> open;
-  open.push(start);
-  centres.at<uint8_t>(start.y, start.x) = 255;
-  while (!open.empty())
-  {
-    const auto c = open.front();
-    open.pop();
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-      {
-        const int nx = c.x + dx, ny = c.y + dy;
-        if (!g.contains(nx, ny) || centres.at<uint8_t>(ny, nx) || !clear.at<uint8_t>(ny, nx))
-          continue;
-        centres.at<uint8_t>(ny, nx) = 255;
-        open.push(explorer_core::Cell{nx, ny});
-      }
-  }
+    return cv::Mat::zeros(g.height, g.width, CV_8U);
+  // The 8-connected component of clear cells holding the start.
+  cv::Mat component = clear.clone();
+  cv::floodFill(component, cv::Point(start.x, start.y), cv::Scalar(128), nullptr, cv::Scalar(0), cv::Scalar(0), 8);
+  const cv::Mat centres = component == 128;
   // Under the footprint of a reachable centre, and free in the world.
   const cv::Mat footprint = explorer_core::inflate(centres, robot_radius, g.resolution);
   cv::Mat reachable = footprint & ~obstacles;

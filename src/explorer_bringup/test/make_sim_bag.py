@@ -15,6 +15,9 @@ import sys
 
 import rosbag
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_group import stop_group  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 NEEDED = ('/scan', '/odom', '/tf', '/tf_static')
 
@@ -33,12 +36,7 @@ def record(out, speed, timeout, port):
     try:
         rc = proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
+        stop_group(proc, signal.SIGINT, 20)
         raise RuntimeError('make_sim_bag: %s did not end within %g s' % (' '.join(cmd), timeout))
     if rc != 0:
         raise RuntimeError('make_sim_bag: %s exited with %d' % (' '.join(cmd), rc))

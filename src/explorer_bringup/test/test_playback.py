@@ -21,6 +21,9 @@ import tf2_ros
 from explorer_msgs.msg import FrontierArray
 from nav_msgs.msg import OccupancyGrid
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_group import stop_group  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 WORLD = os.path.join(HERE, '..', 'maps', 'apartment.yaml')
 MIN_KNOWN_M2 = 40.0       # the drive sees the living room and the hallway: 56 m2 known (2026-12-15)
@@ -94,13 +97,7 @@ class Playback(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        if cls.launch.poll() is None:
-            os.killpg(cls.launch.pid, signal.SIGINT)
-            try:
-                cls.launch.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(cls.launch.pid, signal.SIGKILL)
-                cls.launch.wait()
+        stop_group(cls.launch, signal.SIGINT, 20)
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_launch_played_the_bag_and_ended(self):

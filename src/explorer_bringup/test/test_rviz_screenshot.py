@@ -28,6 +28,9 @@ from nav_msgs.msg import OccupancyGrid, Path
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import Marker, MarkerArray
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_group import stop_group  # noqa: E402
+
 RES = 0.05
 W, H = 160, 120           # 8 x 6 m
 KNOWN_W = 100             # columns 0..99 known, the rest unknown
@@ -144,13 +147,7 @@ class RvizScreenshot(unittest.TestCase):
 
     def tearDown(self):
         for p in reversed(self.procs):
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGTERM)
-                try:
-                    p.wait(timeout=10)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
-                    p.wait()
+            stop_group(p, signal.SIGTERM, 10)
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def start_xvfb(self):

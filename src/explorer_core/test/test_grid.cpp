@@ -21,6 +21,25 @@ GridGeometry makeGeometry()
 }
 }  // namespace
 
+TEST(Pose2D, ComposeAndInverse)
+{
+  using explorer_core::Pose2D;
+  const Pose2D a{1.0, 2.0, M_PI / 2};
+  const Pose2D b{0.5, 0.0, 0.25};
+  const Pose2D ab = explorer_core::compose(a, b);
+  EXPECT_NEAR(ab.x, 1.0, 1e-12);  // 0.5 m ahead of a, which faces +y
+  EXPECT_NEAR(ab.y, 2.5, 1e-12);
+  EXPECT_NEAR(ab.yaw, M_PI / 2 + 0.25, 1e-12);
+  const Pose2D id = explorer_core::compose(explorer_core::inverse(a), a);
+  EXPECT_NEAR(id.x, 0.0, 1e-12);
+  EXPECT_NEAR(id.y, 0.0, 1e-12);
+  EXPECT_NEAR(id.yaw, 0.0, 1e-12);
+  const Pose2D back = explorer_core::compose(explorer_core::inverse(a), ab);
+  EXPECT_NEAR(back.x, b.x, 1e-12);
+  EXPECT_NEAR(back.y, b.y, 1e-12);
+  EXPECT_NEAR(back.yaw, b.yaw, 1e-12);
+}
+
 TEST(GridGeometry, WorldToCellAndBack)
 {
   const GridGeometry g = makeGeometry();

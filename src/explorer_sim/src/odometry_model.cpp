@@ -6,18 +6,6 @@ namespace explorer_sim
 {
 using explorer_core::Pose2D;
 
-Pose2D compose(const Pose2D& a, const Pose2D& b)
-{
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  return Pose2D{a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, explorer_core::normalizeAngle(a.yaw + b.yaw)};
-}
-
-Pose2D inverse(const Pose2D& a)
-{
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  return Pose2D{-c * a.x - s * a.y, s * a.x - c * a.y, explorer_core::normalizeAngle(-a.yaw)};
-}
-
 OdometryModel::OdometryModel(const OdometryNoise& noise, uint32_t seed) : noise_(noise), rng_(seed) {}
 
 void OdometryModel::reset(const Pose2D& truth, const Pose2D& odom_pose)

@@ -33,6 +33,20 @@ inline double normalizeAngle(double a)
   return a - M_PI;
 }
 
+/// a * b: the pose b (given in the frame of a) expressed in a's parent frame.
+inline Pose2D compose(const Pose2D& a, const Pose2D& b)
+{
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return Pose2D{a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw)};
+}
+
+/// The inverse transform: compose(inverse(a), a) is the identity.
+inline Pose2D inverse(const Pose2D& a)
+{
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return Pose2D{-c * a.x - s * a.y, s * a.x - c * a.y, normalizeAngle(-a.yaw)};
+}
+
 /// True when every component of the pose is a finite number.
 inline bool isFinite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 

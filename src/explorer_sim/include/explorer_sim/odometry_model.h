@@ -21,9 +21,9 @@ struct OdometryNoise
   }
 };
 
-/// Composition a (+) b of planar poses (b expressed in a's frame) and the inverse of a pose.
-explorer_core::Pose2D compose(const explorer_core::Pose2D& a, const explorer_core::Pose2D& b);
-explorer_core::Pose2D inverse(const explorer_core::Pose2D& a);
+// Pose composition and inverse: explorer_core's.
+using explorer_core::compose;
+using explorer_core::inverse;
 
 /**
  * Odometry as the robot would integrate it: each step's true motion, expressed in the robot frame,

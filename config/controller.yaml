@@ -40,6 +40,13 @@ resume_distance: 0.05         # [m] extra free distance needed to leave BLOCKED
 use_map_collision: true       # also check the map's occupied cells (when a map is subscribed)
 map_occupied_threshold: 65
 
+# Recovery paths (escape moves of the exploration loop, on escape_path): the robot is already
+# inside the usual margin there
+recovery_collision_margin: 0.01  # [m] added to robot_radius
+recovery_velocity: 0.1           # [m/s]
+recovery_approach_tolerance: 0.03 # [m] an obstacle blocks once the arc brings it this much closer
+                                  # (3 sigma of the lidar's noise: points beside the robot jitter)
+
 # Nodelet
 control_rate: 20.0     # [Hz] cmd_vel and status
 odom_timeout: 0.5      # [s] older odometry: stop

@@ -40,7 +40,7 @@ AdaptivePurePursuit::AdaptivePurePursuit(const ControllerParams& params) : param
 }
 
 bool AdaptivePurePursuit::setPath(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot,
-                                  std::string* why)
+                                  std::string* why, bool recovery)
 {
   if (!tracker_.setPath(path, robot, why))
   {
@@ -48,12 +48,23 @@ bool AdaptivePurePursuit::setPath(const std::vector<explorer_core::Pose2D>& path
     return false;
   }
   state_ = ControllerState::TRACKING;
+  recovery_ = recovery;
+  // A robot standing at the start of a path that leaves in another direction (an escape move
+  // beside an obstacle, a tree rooted at another heading) turns in place to the path's heading
+  // first: turning sweeps nothing, whereas pure pursuit would start on a tight arc.
+  const explorer_core::Pose2D& first = path.front();
+  start_yaw_ = first.yaw;
+  align_start_ = path.size() > 1 && std::fabs(last_v_) < 0.05 &&
+                 std::hypot(first.x - robot.x, first.y - robot.y) <= 2.0 * params_.xy_goal_tolerance &&
+                 std::fabs(explorer_core::normalizeAngle(first.yaw - robot.yaw)) > params_.rotate_exit_threshold;
   return true;
 }
 
 void AdaptivePurePursuit::clearPath()
 {
   tracker_.clear();
+  align_start_ = false;
+  recovery_ = false;
   state_ = ControllerState::IDLE;
   last_v_ = last_w_ = 0.0;
 }
@@ -146,6 +157,21 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
     return out;
   }
 
+  if (align_start_)
+  {
+    // Aligned to the goal yaw tolerance: a move that starts askew may approach what it leaves.
+    const double err = explorer_core::normalizeAngle(start_yaw_ - robot.yaw);
+    if (std::fabs(err) > p.yaw_goal_tolerance)
+    {
+      state_ = ControllerState::ROTATING;
+      turnInPlace(out, err, dt);
+      out.state = state_;
+      return out;
+    }
+    align_start_ = false;
+    state_ = ControllerState::TRACKING;
+  }
+
   // Lookahead point, in the path frame and in the robot frame.
   out.lookahead = adaptiveLookahead(last_v_, p.lookahead_time, p.min_lookahead, p.max_lookahead);
   Point2 carrot = tracker_.carrot(robot.x, robot.y, out.lookahead);
@@ -172,11 +198,14 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   // The commanded arc and its swept disc.
   const double kappa = curvatureToPoint(cx, cy);
   out.curvature = kappa;
-  double check_length = std::max(p.min_collision_distance, p.desired_linear_velocity * p.collision_horizon);
+  const double cruise = recovery_ ? std::min(p.recovery_velocity, p.desired_linear_velocity) : p.desired_linear_velocity;
+  const double margin = recovery_ ? p.recovery_collision_margin : p.collision_margin;
+  double check_length = std::max(p.min_collision_distance, cruise * p.collision_horizon);
   // Beyond the goal the robot will not drive: a wall just behind the goal must not stop it.
   check_length = std::min(check_length, std::max(remaining, 0.0) + p.stop_distance + p.collision_step);
-  ArcCheck arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + p.collision_margin,
-                                p.robot_radius, scan_points, p.use_map_collision);
+  ArcCheck arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + margin,
+                                p.robot_radius, scan_points, p.use_map_collision,
+                                recovery_ ? p.recovery_approach_tolerance : 1e-3);
   out.clearance = arc.clearance;
   out.predicted_arc = std::move(arc.arc);
   const double free_distance =
@@ -185,9 +214,10 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   if (arc.collision &&
       (free_distance <= needed || brakingSpeed(free_distance, p.max_linear_acceleration) < p.min_regulated_velocity))
   {
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "obstacle %.2f m ahead on the commanded arc (curvature %.2f 1/m)",
-                  arc.contact_distance, kappa);
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "obstacle %.2f m ahead on the commanded arc (curvature %.2f 1/m; %s (%.3f, %.3f))",
+                  arc.contact_distance, kappa, arc.from_map ? "map cell near" : "scan point", arc.contact_point.x,
+                  arc.contact_point.y);
     return stopWith(out, ControllerState::BLOCKED, buf);
   }
   state_ = ControllerState::TRACKING;
@@ -197,8 +227,8 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   const double scale = std::min({curvatureSpeedScale(kappa, p.regulated_min_radius),
                                  proximitySpeedScale(arc.clearance, p.obstacle_slowdown_clearance),
                                  headingSpeedScale(heading_error, p.heading_slowdown_angle)});
-  double v = std::max(p.desired_linear_velocity * scale, p.min_regulated_velocity);
-  v = std::min(v, approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, p.desired_linear_velocity,
+  double v = std::max(cruise * scale, std::min(p.min_regulated_velocity, cruise));
+  v = std::min(v, approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, cruise,
                                      p.min_approach_velocity, p.max_linear_acceleration));
   if (arc.collision)
     v = std::min(v, brakingSpeed(free_distance, p.max_linear_acceleration));

@@ -9,7 +9,7 @@ namespace explorer_controller
 {
 namespace
 {
-// A pose must be this much closer to an obstacle than the start to count as approaching it.
+// The map's cells do not jitter: a pose this much closer to one than the start approaches it.
 constexpr double kApproachEpsilon = 1e-3;
 }  // namespace
 
@@ -38,15 +38,15 @@ double CollisionChecker::mapDistance(double x, double y) const
 }
 
 ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa, double length, double step,
-                                 double radius, double robot_radius, const std::vector<Point2>& points,
-                                 bool use_map) const
+                                 double radius, double robot_radius, const std::vector<Point2>& points, bool use_map,
+                                 double approach_tolerance) const
 {
   ArcCheck out;
   use_map = use_map && hasMap();
   // Only points the swept disc can reach matter: within length + radius of the robot.
   const double reach2 = (length + radius) * (length + radius);
   std::vector<Point2> near;
-  std::vector<double> d0;  // distance at the start pose
+  std::vector<double> d0;  // squared distance at the start pose, less the approach tolerance
   near.reserve(64);
   double min_d = std::numeric_limits<double>::infinity();
   // The disc centre stays on the circle of curvature kappa (centre (0, 1/kappa)): a point at least
@@ -66,8 +66,8 @@ ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa
     if (off >= radius)
       continue;
     near.push_back(p);
-    const double d = std::sqrt(d2) - kApproachEpsilon;
-    d0.push_back(d > 0.0 ? d * d : 0.0);  // squared start distance, less the epsilon
+    const double d = std::sqrt(d2) - approach_tolerance;
+    d0.push_back(d > 0.0 ? d * d : 0.0);
   }
   const double radius2 = radius * radius;
   out.clearance = std::sqrt(min_d) - robot_radius;
@@ -94,11 +94,18 @@ ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa
       const double dx = near[i].x - r.x, dy = near[i].y - r.y;
       const double d2 = dx * dx + dy * dy;
       hit = d2 < radius2 && d2 < d0[i];
+      if (hit)
+        out.contact_point = near[i];
     }
     if (!hit && use_map)
     {
       const double d = mapDistance(w.x, w.y);
       hit = d < radius && d < map_d0 - kApproachEpsilon;
+      if (hit)
+      {
+        out.contact_point = Point2{w.x, w.y};
+        out.from_map = true;
+      }
     }
     if (hit)
     {

@@ -1,6 +1,6 @@
 // ROS wrapper of AdaptivePurePursuit: the whole ROS interface of explorer_controller.
 //
-// Subscribes  path (nav_msgs/Path), odom (nav_msgs/Odometry), scan (sensor_msgs/LaserScan),
+// Subscribes  path (nav_msgs/Path), escape_path (nav_msgs/Path: recovery moves), odom (nav_msgs/Odometry), scan (sensor_msgs/LaserScan),
 //             map (nav_msgs/OccupancyGrid, only with ~use_map), tf global_frame -> base_frame.
 // Publishes   cmd_vel (geometry_msgs/Twist) at ~control_rate, ~status (explorer_msgs/ControllerStatus),
 //             ~markers (visualization_msgs/MarkerArray: lookahead point, checked arc).
@@ -36,6 +36,7 @@ namespace explorer_controller
 namespace
 {
 constexpr char kPathTopic[] = "path";
+constexpr char kEscapePathTopic[] = "escape_path";
 constexpr char kOdomTopic[] = "odom";
 constexpr char kScanTopic[] = "scan";
 constexpr char kMapTopic[] = "map";
@@ -62,6 +63,7 @@ public:
   {
     timer_.stop();
     path_sub_.shutdown();
+    escape_sub_.shutdown();
     odom_sub_.shutdown();
     scan_sub_.shutdown();
     map_sub_.shutdown();
@@ -112,6 +114,7 @@ private:
     status_pub_ = pnh.advertise<explorer_msgs::ControllerStatus>(kStatusTopic, kQueue);
     marker_pub_ = pnh.advertise<visualization_msgs::MarkerArray>(kMarkerTopic, kQueue);
     path_sub_ = nh.subscribe(kPathTopic, kQueue, &ControllerNodelet::pathCallback, this);
+    escape_sub_ = nh.subscribe(kEscapePathTopic, kQueue, &ControllerNodelet::escapePathCallback, this);
     odom_sub_ = nh.subscribe(kOdomTopic, kQueue, &ControllerNodelet::odomCallback, this);
     scan_sub_ = nh.subscribe(kScanTopic, kQueue, &ControllerNodelet::scanCallback, this);
     if (use_map_)
@@ -122,15 +125,23 @@ private:
                  params.min_lookahead, params.max_lookahead);
   }
 
-  void pathCallback(const nav_msgs::Path::ConstPtr& msg)
+  void pathCallback(const nav_msgs::Path::ConstPtr& msg) { takePath(msg, false); }
+  /// Escape moves out of a tight spot (the exploration loop's recovery): driven slowly, with the
+  /// smaller recovery_collision_margin, by the same tracker and the same collision check.
+  void escapePathCallback(const nav_msgs::Path::ConstPtr& msg) { takePath(msg, true); }
+
+  void takePath(const nav_msgs::Path::ConstPtr& msg, bool recovery)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_path_.reset();
+    pending_recovery_ = recovery;
+    pending_stamp_ = msg->header.stamp;
     refused_.clear();
     if (msg->poses.empty())
     {
       NODELET_INFO("controller: empty path: stopping");
       controller_->clearPath();
+      path_stamp_ = msg->header.stamp;
       stop_sent_ = false;
       return;
     }
@@ -157,6 +168,7 @@ private:
   {
     NODELET_ERROR("controller: %s", why.c_str());
     controller_->clearPath();
+    path_stamp_ = pending_stamp_;  // the FAILED status is about the refused path
     refused_ = why;
     stop_sent_ = false;
   }
@@ -199,9 +211,34 @@ private:
       const double lx = r * std::cos(a), ly = r * std::sin(a);
       points.push_back(Point2{t.x + c * lx - s * ly, t.y + s * lx + c * ly});
     }
+    // Where the robot was when the scan was taken (global frame), so that the points can be
+    // carried to where it is at each control cycle: a robot turning in place at 1.5 rad/s turns
+    // 0.15 rad between two scans of a 10 Hz lidar, which moves a point 0.2 m away by 3 cm.
+    explorer_core::Pose2D at_scan;
+    std::string error;
+    const bool have_scan_pose =
+        explorer_ros::lookupPose2D(*tf_, global_frame_, base_frame_, msg->header.stamp, at_scan, error);
     std::lock_guard<std::mutex> lock(mutex_);
     scan_points_ = std::move(points);
+    scan_pose_valid_ = have_scan_pose;
+    scan_pose_ = at_scan;
     last_scan_ = ros::Time::now();
+  }
+
+  /// The last scan's points in the robot frame at `pose` (global frame): motion since the scan
+  /// compensated when the robot's pose at the scan's stamp was known. Caller holds mutex_.
+  std::vector<Point2> scanPointsAt(const explorer_core::Pose2D& pose) const
+  {
+    if (!scan_pose_valid_)
+      return scan_points_;
+    // scan frame (robot at the scan) -> global -> robot now
+    const explorer_core::Pose2D rel = explorer_core::compose(explorer_core::inverse(pose), scan_pose_);
+    const double c = std::cos(rel.yaw), s = std::sin(rel.yaw);
+    std::vector<Point2> out;
+    out.reserve(scan_points_.size());
+    for (const auto& p : scan_points_)
+      out.push_back(Point2{rel.x + c * p.x - s * p.y, rel.y + s * p.x + c * p.y});
+    return out;
   }
 
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
@@ -241,10 +278,12 @@ private:
         return;
       }
       std::string why;
-      if (!controller_->setPath(*pending_path_, pose, &why))
+      path_stamp_ = pending_stamp_;
+      if (!controller_->setPath(*pending_path_, pose, &why, pending_recovery_))
         refusePath("path refused: " + why);
       else
-        NODELET_INFO("controller: new path, %zu poses, %.2f m", pending_path_->size(), controller_->tracker().length());
+        NODELET_INFO("controller: new %spath, %zu poses, %.2f m", pending_recovery_ ? "recovery " : "",
+                     pending_path_->size(), controller_->tracker().length());
       pending_path_.reset();
     }
     if (!controller_->hasPath())
@@ -272,9 +311,8 @@ private:
     if (!have_pose)
       return failStop(now, error);
 
-    const ControlOutput out = controller_->compute(pose, require_scan_ || scan_age <= scan_timeout_ ? scan_points_
-                                                                                                   : std::vector<Point2>{},
-                                                   dt);
+    const ControlOutput out = controller_->compute(
+        pose, require_scan_ || scan_age <= scan_timeout_ ? scanPointsAt(pose) : std::vector<Point2>{}, dt);
     if (out.state == ControllerState::BLOCKED || out.state == ControllerState::FAILED)
       NODELET_WARN_THROTTLE(kLogPeriod, "controller: %s: %s", toString(out.state), out.message.c_str());
     if (out.state == ControllerState::REACHED && last_state_ != ControllerState::REACHED)
@@ -309,6 +347,7 @@ private:
     status.header.stamp = now;
     status.header.frame_id = global_frame_;
     status.state = static_cast<uint8_t>(out.state);
+    status.path_stamp = path_stamp_;
     status.progress = out.progress;
     status.cross_track_error = out.cross_track_error;
     status.distance_to_goal = out.distance_to_goal;
@@ -361,7 +400,7 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, status_pub_, marker_pub_;
-  ros::Subscriber path_sub_, odom_sub_, scan_sub_, map_sub_;
+  ros::Subscriber path_sub_, escape_sub_, odom_sub_, scan_sub_, map_sub_;
   ros::Timer timer_;
   std::mutex mutex_;
 
@@ -370,9 +409,16 @@ private:
   bool require_scan_{true}, use_map_{false};
 
   std::unique_ptr<std::vector<explorer_core::Pose2D>> pending_path_;
+  ros::Time pending_stamp_;  ///< header.stamp of pending_path_
+  bool pending_recovery_{false};  ///< pending_path_ came on escape_path
+  /// header.stamp of the path the controller follows (or stopped for): every status carries it,
+  /// so that the planner never takes a REACHED of the previous path for the new goal's.
+  ros::Time path_stamp_;
   std::string refused_;  // why the last path was refused (FAILED until the next path)
   std::map<std::string, explorer_core::Pose2D> laser_in_base_;
-  std::vector<Point2> scan_points_;
+  std::vector<Point2> scan_points_;  ///< last scan, in the robot frame at scan_pose_
+  explorer_core::Pose2D scan_pose_;   ///< robot pose (global frame) at the last scan's stamp
+  bool scan_pose_valid_{false};
   ros::Time last_odom_, last_scan_, last_cycle_;
   bool odom_finite_{true};
   bool stop_sent_{false};

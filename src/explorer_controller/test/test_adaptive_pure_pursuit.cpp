@@ -153,6 +153,66 @@ TEST(AdaptivePurePursuit, BlockedThenResumesWhenClearOrWithANewPath)
   EXPECT_EQ(c.state(), ControllerState::TRACKING);
 }
 
+TEST(AdaptivePurePursuit, StandingRobotTurnsToAPathLeavingAskewBeforeDriving)
+{
+  // An escape move: a wall runs along the robot's left side, 2 cm from its edge, and the path
+  // leaves it at 0.6 rad to the right. Pure pursuit alone would start on an arc tangent to the
+  // wall (below the turn-in-place threshold), approach it and block; the robot turns in place to
+  // the path's heading first (a disc sweeps nothing new when it turns).
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  const double wall_y = p.robot_radius + 0.02;
+  std::vector<Point2> wall;  // world points (the robot starts at the origin facing +x)
+  for (double x = -1.0; x <= 1.0; x += 0.02)
+    wall.push_back(Point2{x, wall_y});
+  const double dir = -0.6;
+  std::vector<Pose2D> away;
+  for (double d = 0.0; d <= 0.3 + 1e-9; d += 0.05)
+    away.push_back(Pose2D{d * std::cos(dir), d * std::sin(dir), dir});
+  ASSERT_TRUE(c.setPath(away, Pose2D{}, nullptr));
+  Pose2D robot;
+  ControlOutput out;
+  bool blocked = false, rotated_first = false;
+  for (int k = 0; k < 400 && out.state != ControllerState::REACHED; ++k)
+  {
+    std::vector<Point2> seen;  // the wall in the robot frame
+    const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
+    for (const auto& w : wall)
+      seen.push_back(Point2{cy * (w.x - robot.x) + sy * (w.y - robot.y), -sy * (w.x - robot.x) + cy * (w.y - robot.y)});
+    out = c.compute(robot, seen, 0.05);
+    if (k == 0)
+      rotated_first = out.state == ControllerState::ROTATING && out.linear == 0.0;
+    blocked = blocked || out.state == ControllerState::BLOCKED;
+    robot.x += out.linear * std::cos(robot.yaw) * 0.05;
+    robot.y += out.linear * std::sin(robot.yaw) * 0.05;
+    robot.yaw = explorer_core::normalizeAngle(robot.yaw + out.angular * 0.05);
+  }
+  EXPECT_TRUE(rotated_first);
+  EXPECT_FALSE(blocked);
+  EXPECT_EQ(out.state, ControllerState::REACHED);
+  EXPECT_NEAR(robot.x, 0.3 * std::cos(dir), 0.06);
+  EXPECT_NEAR(robot.y, 0.3 * std::sin(dir), 0.06);
+}
+
+TEST(AdaptivePurePursuit, AMovingRobotDoesNotStopToAlignWithANewPath)
+{
+  ControllerParams p;
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath(line(5.0), Pose2D{}, nullptr));
+  ControlOutput out;
+  for (int k = 0; k < 40; ++k)
+    out = c.compute(Pose2D{}, {}, 0.05);
+  ASSERT_GT(out.linear, 0.2);
+  // A new path from here, rooted at a heading 0.6 rad off: the robot keeps driving.
+  std::vector<Pose2D> turn;
+  for (double d = 0.0; d <= 3.0; d += 0.1)
+    turn.push_back(Pose2D{d * std::cos(0.6), d * std::sin(0.6), 0.6});
+  ASSERT_TRUE(c.setPath(turn, Pose2D{}, nullptr));
+  out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING) << "no turn in place";
+  EXPECT_GT(out.linear, 0.0);
+}
+
 TEST(AdaptivePurePursuit, ObstacleBesideSlowsDownButDoesNotStop)
 {
   ControllerParams p;

@@ -8,6 +8,8 @@ uint8 REACHED = 4
 uint8 BLOCKED = 5                   # an obstacle on the commanded arc; stopped
 uint8 FAILED = 6                    # bad input (stale odometry, NaN, path in an unknown frame)
 uint8 state
+time path_stamp                     # header.stamp of the path this status is about (zero: no path);
+                                    # a status belongs to that path, never to the one before it
 float64 progress                    # fraction of the path length covered, 0..1
 float64 cross_track_error           # [m]
 float64 distance_to_goal            # [m] along the path

@@ -64,7 +64,10 @@ public:
    * Starts following a path (poses in the path frame). An empty or non-finite path is refused (false,
    * `why`) and leaves the controller IDLE. A one-pose path is driven to straight from `robot`.
    */
-  bool setPath(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot, std::string* why);
+  bool setPath(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot, std::string* why,
+               bool recovery = false);
+  /// The current path is a recovery path (recovery_collision_margin, recovery_velocity).
+  bool recovery() const { return recovery_; }
   /// Forgets the path: IDLE, zero command.
   void clearPath();
   bool hasPath() const { return !tracker_.empty(); }
@@ -98,6 +101,9 @@ private:
   ControllerState state_{ControllerState::IDLE};
   double last_v_{0.0};
   double last_w_{0.0};
+  bool recovery_{false};
+  bool align_start_{false};  ///< turning in place to the path's first heading before tracking it
+  double start_yaw_{0.0};    ///< [rad] that heading
 };
 
 }  // namespace explorer_controller

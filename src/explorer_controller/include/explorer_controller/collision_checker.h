@@ -18,6 +18,10 @@ struct ArcCheck
   bool collision{false};
   /// Arc length [m] to the first pose at which the disc touches an obstacle (infinity when none).
   double contact_distance{std::numeric_limits<double>::infinity()};
+  /// The obstacle touched there: a lidar point (robot frame) or, for the map, the disc's centre
+  /// (map frame); from_map tells which.
+  Point2 contact_point{0.0, 0.0};
+  bool from_map{false};
   /// Distance [m] from the robot's edge to the nearest obstacle at the current pose (infinity when none).
   double clearance{std::numeric_limits<double>::infinity()};
   /// The sampled arc in the map frame (the poses checked), for display.
@@ -55,9 +59,14 @@ public:
    * @param robot_radius radius [m] for the clearance
    * @param points   lidar points in the robot frame [m]
    * @param use_map  also check the map, if one was set
+   * @param approach_tolerance [m] an obstacle inside the disc counts only once the arc brings it
+   *                 this much closer than it is now. Small (1 mm) for normal driving; about the
+   *                 lidar's range noise for a slow recovery move out of a tight spot, where the
+   *                 points beside the robot jitter from scan to scan.
    */
   ArcCheck check(const explorer_core::Pose2D& pose, double kappa, double length, double step, double radius,
-                 double robot_radius, const std::vector<Point2>& points, bool use_map) const;
+                 double robot_radius, const std::vector<Point2>& points, bool use_map,
+                 double approach_tolerance = 1e-3) const;
 
 private:
   explorer_core::GridGeometry geometry_;

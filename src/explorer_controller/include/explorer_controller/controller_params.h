@@ -58,6 +58,16 @@ struct ControllerParams
   bool use_map_collision{true};         ///< also check the occupied cells of the map, when one is given
   int map_occupied_threshold{65};       ///< map values >= this are obstacles
 
+  // Recovery paths (an escape move out of a tight spot, on the controller's escape_path input):
+  // the robot is already inside the usual margin, so the swept disc is the robot plus this much,
+  // and it drives slowly.
+  double recovery_collision_margin{0.01};  ///< [m] added to robot_radius on recovery paths
+  double recovery_velocity{0.1};           ///< [m/s] cruise on recovery paths
+  /// [m] on recovery paths, an obstacle inside the disc blocks once the arc brings it this much
+  /// closer (3 sigma of the lidar's range noise; 1 mm otherwise): leaving a slot parallel to its sides
+  /// is not stopped by the jitter of the points beside the robot.
+  double recovery_approach_tolerance{0.03};
+
   /// Empty when valid, otherwise the first offending parameter with its value.
   std::string validate() const
   {
@@ -122,6 +132,12 @@ struct ControllerParams
     non_negative("collision_horizon", collision_horizon);
     non_negative("min_collision_distance", min_collision_distance);
     non_negative("collision_margin", collision_margin);
+    non_negative("recovery_collision_margin", recovery_collision_margin);
+    positive("recovery_velocity", recovery_velocity);
+    non_negative("recovery_approach_tolerance", recovery_approach_tolerance);
+    check(recovery_velocity <= max_linear_velocity, "recovery_velocity " + std::to_string(recovery_velocity) +
+                                                        " exceeds max_linear_velocity " +
+                                                        std::to_string(max_linear_velocity));
     positive("collision_step", collision_step);
     non_negative("stop_distance", stop_distance);
     non_negative("resume_distance", resume_distance);
@@ -170,6 +186,9 @@ void forEachParam(ControllerParams& p, F&& f)
   f("resume_distance", p.resume_distance);
   f("use_map_collision", p.use_map_collision);
   f("map_occupied_threshold", p.map_occupied_threshold);
+  f("recovery_collision_margin", p.recovery_collision_margin);
+  f("recovery_velocity", p.recovery_velocity);
+  f("recovery_approach_tolerance", p.recovery_approach_tolerance);
 }
 
 }  // namespace explorer_controller

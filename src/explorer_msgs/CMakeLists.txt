@@ -9,6 +9,7 @@ add_message_files(FILES
   ExplorationStatus.msg
   Frontier.msg
   FrontierArray.msg
+  NavigationResult.msg
   PlannerStats.msg
 )
 add_service_files(FILES

@@ -30,13 +30,14 @@ add_library(${PROJECT_NAME}_core
   src/planner_params.cpp
   src/map_snapshot.cpp
   src/dubins_planner.cpp
+  src/navigation_session.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 
 # The nodelet: ROS interface only.
 add_library(${PROJECT_NAME}_nodelet src/planner_nodelet.cpp)
-target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES} pthread)
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 # Benchmark (plain executable, not a test): scripts/bench planner.
@@ -53,7 +54,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t planner params snapshot)
+  foreach(t planner params snapshot navigation_session)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_core)
   endforeach()

@@ -3,12 +3,16 @@
 // Subscribes  map (nav_msgs/OccupancyGrid), move_base_simple/goal (geometry_msgs/PoseStamped),
 //             controller/status (explorer_msgs/ControllerStatus), tf map_frame -> base_frame
 // Publishes   ~path (nav_msgs/Path, latched; the controller's input), ~tree (MarkerArray),
-//             ~stats (explorer_msgs/PlannerStats)
+//             ~stats (explorer_msgs/PlannerStats), ~result (explorer_msgs/NavigationResult: the typed
+//             outcome of each goal, keyed by the goal's stamp)
 // Services    ~plan (explorer_msgs/PlanPath): a query only, nothing is driven
 // Action      move_base (move_base_msgs/MoveBaseAction): plan, publish ~path, replan when the map
-//             blocks the path, succeed on the controller's REACHED, abort with a typed text otherwise
+//             blocks the path, succeed on the controller's REACHED, abort with a typed text otherwise.
+//             A new goal replaces the current one without stopping the robot; queries are planned
+//             on a worker thread (NavigationSession holds the state machine).
 #include <actionlib/server/simple_action_server.h>
 #include <explorer_msgs/ControllerStatus.h>
+#include <explorer_msgs/NavigationResult.h>
 #include <explorer_msgs/PlanPath.h>
 #include <explorer_msgs/PlannerStats.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -22,13 +26,17 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "explorer_planner/dubins_planner.h"
+#include "explorer_planner/navigation_session.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
 
@@ -76,6 +84,13 @@ class PlannerNodelet : public nodelet::Nodelet
 public:
   ~PlannerNodelet() override
   {
+    {
+      std::lock_guard<std::mutex> jobs(job_mutex_);
+      stopping_ = true;
+    }
+    job_cv_.notify_one();
+    if (worker_.joinable())
+      worker_.join();
     if (action_)
       action_->shutdown();
     setOmplLogSink(nullptr);  // the sink refers to this nodelet
@@ -113,18 +128,25 @@ private:
         NODELET_DEBUG("planner: ompl: %s", text.c_str());
     });
     planner_ = std::make_unique<DubinsPlanner>(params);
+    NavParams nav;
+    nav.max_replan_failures = node_.max_replan_failures;
+    nav.controller_patience = node_.controller_patience;
+    nav.use_goal_heading = node_.use_goal_heading;
+    session_ = NavigationSession(nav);
+    worker_ = std::thread([this] { workerLoop(); });
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
 
     path_pub_ = pnh.advertise<nav_msgs::Path>("path", kQueue, true);
     tree_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("tree", kQueue, true);
     stats_pub_ = pnh.advertise<explorer_msgs::PlannerStats>("stats", 10);
+    result_pub_ = pnh.advertise<explorer_msgs::NavigationResult>("result", 10);
     map_sub_ = nh.subscribe(kMapTopic, kQueue, &PlannerNodelet::onMap, this);
     simple_goal_sub_ = nh.subscribe(kSimpleGoalTopic, kQueue, &PlannerNodelet::onSimpleGoal, this);
     status_sub_ = nh.subscribe(kControllerStatusTopic, 10, &PlannerNodelet::onControllerStatus, this);
     plan_srv_ = pnh.advertiseService("plan", &PlannerNodelet::onPlanService, this);
-    // Goal callback, no execute thread: every callback of this nodelet runs on its single-threaded
-    // queue, so the state below needs no lock.
+    // Goal callback, no execute thread; the navigation state is shared with the planning worker
+    // under mutex_.
     action_ = std::make_unique<ActionServer>(nh, kActionName, false);
     action_->registerGoalCallback([this] { onActionGoal(); });
     action_->registerPreemptCallback([this] { onActionPreempt(); });
@@ -151,24 +173,24 @@ private:
       return;
     }
     planner_->setMap(grid);
-    if (!active_)
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!session_.active())
       return;
     // Continuous validity checking: replan only when the new map blocks what is left of the path.
     explorer_core::Pose2D robot;
     if (!robotPose(robot))
       return;
-    if (path_.empty())
+    const auto& path = session_.path();
+    int blocked = -1;
+    if (!path.empty())
     {
-      replan(robot);  // stopped after a failed replan: try again on the new map
-      return;
+      progress_ = nearestIndex(path, robot);
+      blocked = planner_->firstBlockedIndex(path, robot, progress_);
+      if (blocked >= 0)
+        NODELET_INFO("planner: the map blocks the path at pose %d of %zu (%.2f, %.2f); replanning", blocked,
+                     path.size(), path[static_cast<std::size_t>(blocked)].x, path[static_cast<std::size_t>(blocked)].y);
     }
-    progress_ = nearestIndex(robot);
-    const int blocked = planner_->firstBlockedIndex(path_, robot, progress_);
-    if (blocked < 0)
-      return;
-    NODELET_INFO("planner: the map blocks the path at pose %d of %zu (%.2f, %.2f); replanning", blocked, path_.size(),
-                 path_[static_cast<std::size_t>(blocked)].x, path_[static_cast<std::size_t>(blocked)].y);
-    replan(robot);
+    apply(session_.mapChanged(blocked, robot, nextSeed()));
   }
 
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
@@ -180,41 +202,55 @@ private:
       NODELET_WARN("planner: ignoring move_base_simple/goal: %s", error.c_str());
       return;
     }
+    std::lock_guard<std::mutex> lock(mutex_);
     if (action_->isActive())
-      finish(Outcome::kAborted, "preempted by a goal on move_base_simple/goal");
-    startNavigation(goal, false);
+      action_->setAborted(move_base_msgs::MoveBaseResult(), "PREEMPTED: by a goal on move_base_simple/goal");
+    startNavigation(goal, msg->header.stamp, false);
   }
 
   void onActionGoal()
   {
     const auto goal_msg = action_->acceptNewGoal();
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time stamp = goal_msg->target_pose.header.stamp;
     if (action_->isPreemptRequested())
     {
-      finish(Outcome::kPreempted, "preempted");
+      // Cancelled before it was taken: it never ran.
+      publishResult(GoalInfo{0, stamp, true}, NavCode::kCanceled, "canceled before it started");
+      action_->setPreempted(move_base_msgs::MoveBaseResult(), "CANCELED: before it started");
+      apply(session_.cancel(NavCode::kPreempted, "preempted by a goal that was cancelled"));
       return;
     }
     explorer_core::Pose2D goal;
     std::string error;
     if (!goalInMap(goal_msg->target_pose, goal, error))
     {
-      finish(Outcome::kAborted, toString(PlanStatus::kGoalInvalid) + std::string(": ") + error);
+      // The previous goal (if any) was replaced by this one, which cannot be driven to: stop.
+      apply(session_.cancel(NavCode::kPreempted, "preempted by an invalid goal"));
+      current_ = GoalInfo{++goal_counter_, stamp, true};
+      endGoal(current_, NavCode::kGoalInvalid, error);
       return;
     }
-    startNavigation(goal, true);
+    startNavigation(goal, stamp, true);
   }
 
   void onActionPreempt()
   {
-    if (action_->isActive())
-      finish(Outcome::kPreempted, "preempted");
+    // A new goal replacing the current one also arrives here first; its goal callback hands over
+    // without stopping the robot.
+    if (action_->isNewGoalAvailable())
+      return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (session_.active())
+      apply(session_.cancel(NavCode::kCanceled, "canceled by the client"));
+    else if (action_->isActive())
+      action_->setPreempted(move_base_msgs::MoveBaseResult(), "CANCELED: by the client");
   }
 
   void onControllerStatus(const explorer_msgs::ControllerStatus::ConstPtr& msg)
   {
-    if (!active_)
-      return;
-    // A status about an older path (stamped before ours was published) says nothing about this goal.
-    if (!msg->header.stamp.isZero() && msg->header.stamp < path_stamp_)
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!session_.active())
       return;
     if (action_->isActive())
     {
@@ -228,32 +264,27 @@ private:
         action_->publishFeedback(feedback);
       }
     }
+    // A status belongs to the path whose stamp it carries; any other path's says nothing here.
+    const uint64_t path_id = msg->path_stamp == path_stamp_ ? path_id_ : 0;
+    TrackState state = TrackState::kTracking;
     switch (msg->state)
     {
+      case explorer_msgs::ControllerStatus::IDLE:
+        state = TrackState::kIdle;
+        break;
       case explorer_msgs::ControllerStatus::REACHED:
-        finish(Outcome::kSucceeded, "goal reached");
+        state = TrackState::kReached;
         break;
       case explorer_msgs::ControllerStatus::BLOCKED:
-        finish(Outcome::kAborted, "CONTROLLER_BLOCKED: " + msg->message);
+        state = TrackState::kBlocked;
         break;
       case explorer_msgs::ControllerStatus::FAILED:
-      {
-        // The controller stands still while its inputs are stale; give them time to come back.
-        const ros::Time now = ros::Time::now();
-        if (controller_failed_since_.isZero())
-        {
-          controller_failed_since_ = now;
-          NODELET_WARN("planner: controller stopped (%s); waiting up to %.1f s", msg->message.c_str(),
-                       node_.controller_patience);
-        }
-        if ((now - controller_failed_since_).toSec() >= node_.controller_patience)
-          finish(Outcome::kAborted, "CONTROLLER_FAILED: " + msg->message);
-        return;
-      }
+        state = TrackState::kFailed;
+        break;
       default:
         break;
     }
-    controller_failed_since_ = ros::Time();
+    apply(session_.controllerStatus(path_id, state, ros::Time::now().toSec(), msg->message));
   }
 
   bool onPlanService(explorer_msgs::PlanPath::Request& req, explorer_msgs::PlanPath::Response& res)
@@ -300,100 +331,117 @@ private:
     return true;
   }
 
-  // ---- navigation ------------------------------------------------------------------------------
-  enum class Outcome
+  // ---- navigation (the state machine is NavigationSession; this carries out its actions) ---------
+  /// Who a goal belongs to: the stamp its client gave it (the key of its NavigationResult).
+  struct GoalInfo
   {
-    kSucceeded,
-    kAborted,
-    kPreempted
+    uint64_t id{0};
+    ros::Time stamp;
+    bool from_action{false};
   };
 
-  void startNavigation(const explorer_core::Pose2D& goal, bool from_action)
+  /// Caller holds mutex_.
+  void startNavigation(const explorer_core::Pose2D& goal, const ros::Time& stamp, bool from_action)
   {
-    goal_ = goal;
-    active_ = true;
-    controller_failed_since_ = ros::Time();
-    replan_failures_ = 0;
+    previous_ = current_;
+    current_ = GoalInfo{++goal_counter_, stamp, from_action};
     explorer_core::Pose2D robot;
     std::string error;
     if (!robotPose(robot, &error))
     {
-      finish(Outcome::kAborted, std::string(toString(PlanStatus::kStartInvalid)) + ": no robot pose: " + error);
+      apply(session_.cancel(NavCode::kPreempted, "preempted by a new goal"));
+      endGoal(current_, NavCode::kStartInvalid, "no robot pose: " + error);
       return;
     }
     NODELET_INFO("planner: new %s goal (%.2f, %.2f, %.2f)", from_action ? "move_base" : "move_base_simple", goal.x,
                  goal.y, goal.yaw);
-    const PlanResult r = planFrom(robot);
-    if (r.status != PlanStatus::kSuccess)
-      finish(Outcome::kAborted, std::string(toString(r.status)) + ": " + r.message);
+    apply(session_.start(current_.id, goal, robot, nextSeed()));
   }
 
-  /// Plans from `robot` to the current goal and publishes the path when it reaches the goal.
-  PlanResult planFrom(const explorer_core::Pose2D& robot)
+  /// Every query of a run gets the next seed: a replan or a retried goal is another tree, not the
+  /// same failure again, and a run stays reproducible.
+  int nextSeed() { return planner_->params().seed + static_cast<int>(queries_++); }
+
+  /// Carries out what the session asked for. Caller holds mutex_.
+  void apply(const NavActions& a)
   {
-    PlanRequest req;
-    req.start = robot;
-    req.goal = goal_;
-    req.use_goal_heading = node_.use_goal_heading;
-    // Every query of a run gets the next seed: a replan or a retried goal is another tree, not the
-    // same failure again, and a run stays reproducible.
-    req.seed = planner_->params().seed + static_cast<int>(queries_++);
-    const PlanResult r = planner_->plan(req);
-    publishDiagnostics(r);
-    if (r.status == PlanStatus::kSuccess)
+    if (a.finished)
+      endGoal(a.goal_id == current_.id ? current_ : previous_, *a.finished, a.message);
+    else if (!a.message.empty())
+      NODELET_WARN("planner: %s", a.message.c_str());
+    if (a.publish_path)
     {
-      path_ = r.path;
+      // Strictly increasing stamps: the controller's statuses name the path by its stamp.
+      ros::Time stamp = ros::Time::now();
+      if (stamp <= path_stamp_)
+        stamp = path_stamp_ + ros::Duration(0, 1);
+      path_stamp_ = stamp;
+      path_id_ = a.path_id;
       progress_ = 0;
-      path_stamp_ = ros::Time::now();
-      path_pub_.publish(explorer_ros::toRos(path_, node_.map_frame, path_stamp_));
+      path_pub_.publish(explorer_ros::toRos(*a.publish_path, node_.map_frame, path_stamp_));
     }
-    return r;
-  }
-
-  void replan(const explorer_core::Pose2D& robot)
-  {
-    const PlanResult r = planFrom(robot);
-    if (r.status == PlanStatus::kSuccess)
+    if (a.plan)
     {
-      replan_failures_ = 0;
-      return;
+      {
+        std::lock_guard<std::mutex> jobs(job_mutex_);
+        job_ = Job{a.plan_job, *a.plan};  // a newer query replaces one not started yet
+      }
+      job_cv_.notify_one();
     }
-    ++replan_failures_;
-    NODELET_WARN("planner: replan %d of %d failed: %s: %s", replan_failures_, node_.max_replan_failures + 1,
-                 toString(r.status), r.message.c_str());
-    if (replan_failures_ > node_.max_replan_failures)
-      finish(Outcome::kAborted, std::string(toString(r.status)) + ": " + r.message);
-    else
-      publishEmptyPath();  // stop in front of the obstacle until a map update lets us replan
   }
 
-  void finish(Outcome outcome, const std::string& text)
+  /// The goal ended: its typed result, and the action's when it is the action's current goal.
+  void endGoal(const GoalInfo& goal, NavCode code, const std::string& message)
   {
-    const bool was_active = active_;
-    active_ = false;
-    if (outcome != Outcome::kSucceeded && was_active)
-      publishEmptyPath();
-    if (action_->isActive())
+    const std::string text = std::string(toString(code)) + ": " + message;
+    publishResult(goal, code, message);
+    if (goal.from_action && goal.id == current_.id && action_->isActive())
     {
       move_base_msgs::MoveBaseResult result;
-      if (outcome == Outcome::kSucceeded)
+      if (code == NavCode::kSucceeded)
         action_->setSucceeded(result, text);
-      else if (outcome == Outcome::kPreempted)
+      else if (code == NavCode::kCanceled || code == NavCode::kPreempted)
         action_->setPreempted(result, text);
       else
         action_->setAborted(result, text);
     }
-    if (outcome == Outcome::kAborted)
-      NODELET_WARN("planner: goal aborted: %s", text.c_str());
+    if (code == NavCode::kSucceeded || code == NavCode::kPreempted || code == NavCode::kCanceled)
+      NODELET_INFO("planner: goal %s", text.c_str());
     else
-      NODELET_INFO("planner: goal %s: %s", outcome == Outcome::kSucceeded ? "succeeded" : "preempted", text.c_str());
+      NODELET_WARN("planner: goal aborted: %s", text.c_str());
   }
 
-  void publishEmptyPath()
+  void publishResult(const GoalInfo& goal, NavCode code, const std::string& message)
   {
-    path_.clear();
-    path_stamp_ = ros::Time::now();
-    path_pub_.publish(explorer_ros::toRos(path_, node_.map_frame, path_stamp_));
+    explorer_msgs::NavigationResult r;
+    r.header.stamp = ros::Time::now();
+    r.header.frame_id = node_.map_frame;
+    r.goal_stamp = goal.stamp;
+    r.code = static_cast<uint8_t>(code);
+    r.message = message;
+    result_pub_.publish(r);
+  }
+
+  /// Plans the queries one at a time, off the callback queue: map, goal and controller callbacks
+  /// keep running (and the robot keeps driving its current path) while a query searches.
+  void workerLoop()
+  {
+    for (;;)
+    {
+      Job job;
+      {
+        std::unique_lock<std::mutex> jobs(job_mutex_);
+        job_cv_.wait(jobs, [this] { return stopping_ || job_.id != 0; });
+        if (stopping_)
+          return;
+        job = job_;
+        job_ = Job();
+      }
+      const PlanResult r = planner_->plan(job.request);
+      std::lock_guard<std::mutex> lock(mutex_);
+      publishDiagnostics(r);
+      apply(session_.planDone(job.id, r));
+    }
   }
 
   // ---- helpers ---------------------------------------------------------------------------------
@@ -434,13 +482,13 @@ private:
   }
 
   /// Index of the path pose nearest to the robot, searched from the last progress onwards.
-  std::size_t nearestIndex(const explorer_core::Pose2D& robot) const
+  std::size_t nearestIndex(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot) const
   {
-    std::size_t best = progress_;
+    std::size_t best = std::min(progress_, path.empty() ? 0 : path.size() - 1);
     double best_d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = progress_; i < path_.size(); ++i)
+    for (std::size_t i = best; i < path.size(); ++i)
     {
-      const double d = std::hypot(path_[i].x - robot.x, path_[i].y - robot.y);
+      const double d = std::hypot(path[i].x - robot.x, path[i].y - robot.y);
       if (d < best_d)
         best_d = d, best = i;
     }
@@ -510,19 +558,31 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<ActionServer> action_;
-  ros::Publisher path_pub_, tree_pub_, stats_pub_;
+  ros::Publisher path_pub_, tree_pub_, stats_pub_, result_pub_;
   ros::Subscriber map_sub_, simple_goal_sub_, status_sub_;
   ros::ServiceServer plan_srv_;
 
-  // Navigation state (touched only by this nodelet's callbacks, which run one at a time).
-  bool active_{false};
-  explorer_core::Pose2D goal_;
-  std::vector<explorer_core::Pose2D> path_;
+  // Navigation state, shared by the callbacks and the planning worker: guarded by mutex_.
+  std::mutex mutex_;
+  NavigationSession session_;
+  GoalInfo current_, previous_;
+  uint64_t goal_counter_{0};
+  ros::Time path_stamp_;  ///< stamp of the last path published ...
+  uint64_t path_id_{0};   ///< ... and its id in the session
   std::size_t progress_{0};
-  ros::Time path_stamp_;
-  ros::Time controller_failed_since_;
-  unsigned queries_{0};  ///< move_base queries planned so far (their seeds)  ///< zero unless the controller reports FAILED
-  int replan_failures_{0};
+  unsigned queries_{0};  ///< move_base queries planned so far (their seeds)
+
+  // The planning worker's one-slot queue.
+  struct Job
+  {
+    uint64_t id{0};  ///< 0: none
+    PlanRequest request;
+  };
+  std::mutex job_mutex_;
+  std::condition_variable job_cv_;
+  Job job_;
+  bool stopping_{false};
+  std::thread worker_;
 };
 
 }  // namespace explorer_planner

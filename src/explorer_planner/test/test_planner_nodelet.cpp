@@ -159,6 +159,12 @@ TEST_F(PlannerNodeletTest, MoveBaseActionPublishesPathAndFollowsControllerStatus
   EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::ACTIVE);
   explorer_msgs::ControllerStatus status;
   status.header.stamp = ros::Time::now();
+  // A status names the path it is about; one about another path (here: none) is ignored.
+  status.state = explorer_msgs::ControllerStatus::REACHED;
+  status_pub_.publish(status);
+  ros::Duration(0.3).sleep();
+  EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::ACTIVE) << "a REACHED about another path counted";
+  status.path_stamp = last_path_.header.stamp;
   status.state = explorer_msgs::ControllerStatus::TRACKING;
   status_pub_.publish(status);
   ros::Duration(0.3).sleep();
@@ -179,6 +185,9 @@ TEST_F(PlannerNodeletTest, MoveBaseActionPublishesPathAndFollowsControllerStatus
   while (ac.getState() != actionlib::SimpleClientGoalState::ACTIVE && ros::Time::now() < deadline)
     ros::Duration(0.05).sleep();
   ros::Duration(0.2).sleep();
+  while (last_path_.header.stamp <= status.path_stamp && ros::Time::now() < deadline)
+    ros::Duration(0.05).sleep();
+  status.path_stamp = last_path_.header.stamp;
   status.state = explorer_msgs::ControllerStatus::BLOCKED;
   status.message = "obstacle ahead";
   deadline = ros::Time::now() + ros::Duration(10.0);

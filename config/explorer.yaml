@@ -6,8 +6,15 @@ recovery: true                # after a blocked goal, a short escape move away f
 
 blacklist_radius: 0.6         # [m] around a goal that failed
 blacklist_duration: 180.0     # [s]; 0 = for ever
-progress_timeout: 25.0        # [s] without approaching the goal by min_progress: give it up
-min_progress: 0.25            # [m]
+progress_timeout: 25.0        # [s] without progress (new known area, or approach to the goal beyond the
+                              # closest ever): give the goal up; re-selecting a place is no progress
+min_progress: 0.25            # [m] approach that counts
+min_gain_area: 0.5            # [m2] newly known area that counts
+stall_timeout: 60.0           # [s] no progress at all while frontiers remain: stall recovery (goal
+                              # blacklisted, escape move, another frontier); 0: off
+max_stalls: 3                 # stall recoveries in a row, then the exploration ends as stalled
+switch_back_block: 60.0       # [s] a goal given up for a better one is not switched back to meanwhile
+reached_radius: 0.5           # [m] a success counts as a visit only with the robot this close
 frontier_match_radius: 1.0    # [m] the goal's frontier still exists if one lies this close
 switch_margin: 1.0            # cost units a new frontier must beat the current one by
 min_switch_interval: 5.0      # [s] between voluntary goal switches

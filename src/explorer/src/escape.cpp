@@ -1,5 +1,6 @@
 #include "explorer/escape.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace explorer
@@ -58,6 +59,22 @@ std::optional<EscapeMove> planEscape(const cv::Mat& distance_field, const explor
     }
   }
   return best;
+}
+
+std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot, const EscapeMove& move,
+                                              double spacing)
+{
+  std::vector<explorer_core::Pose2D> path;
+  if (!(spacing > 0.0) || !(move.distance > 0.0))
+    return path;
+  const double c = std::cos(move.direction), s = std::sin(move.direction);
+  const int n = static_cast<int>(std::ceil(move.distance / spacing));
+  for (int i = 0; i <= n; ++i)
+  {
+    const double d = std::min(move.distance, i * spacing);
+    path.push_back(explorer_core::Pose2D{robot.x + d * c, robot.y + d * s, move.direction});
+  }
+  return path;
 }
 
 }  // namespace explorer

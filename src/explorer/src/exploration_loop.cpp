@@ -59,6 +59,8 @@ const char* toString(Outcome o)
       return "blocked";
     case Outcome::kNoProgress:
       return "no_progress";
+    case Outcome::kStalled:
+      return "stalled";
     case Outcome::kMaxTime:
       return "max_time";
     case Outcome::kStopped:
@@ -92,6 +94,16 @@ bool LoopParams::validate(std::string* why) const
     s << "exhausted_radius " << exhausted_radius << " must be >= 0 (0: off)";
   else if (blacklist_retries < 0)
     s << "blacklist_retries " << blacklist_retries << " must be >= 0";
+  else if (!(min_gain_area > 0.0))
+    s << "min_gain_area " << min_gain_area << " must be > 0";
+  else if (!(stall_timeout >= 0.0))
+    s << "stall_timeout " << stall_timeout << " must be >= 0 (0: off)";
+  else if (max_stalls < 1)
+    s << "max_stalls " << max_stalls << " must be >= 1";
+  else if (!(switch_back_block >= 0.0))
+    s << "switch_back_block " << switch_back_block << " must be >= 0";
+  else if (!(reached_radius > 0.0))
+    s << "reached_radius " << reached_radius << " must be > 0";
   if (why)
     *why = s.str();
   return s.str().empty();
@@ -112,9 +124,11 @@ void ExplorationLoop::resume()
 {
   if (state_ != LoopState::kPaused)
     return;
-  // The goal was cancelled while paused: select again with fresh frontiers.
+  // The goal was cancelled while paused: select again with fresh frontiers. Time spent paused is
+  // no stall.
   state_ = LoopState::kSelecting;
   goal_.reset();
+  last_progress_at_ = last_any_progress_at_ = -1.0;
 }
 
 void ExplorationLoop::stop()
@@ -166,31 +180,53 @@ bool ExplorationLoop::exhausted(const explorer_core::Pose2D& viewpoint) const
   return false;
 }
 
+bool ExplorationLoop::blacklisted(const explorer_core::Pose2D& viewpoint, double now) const
+{
+  for (const auto& b : blacklist_)
+    if (b.until > now && distance(b.where, viewpoint) <= params_.blacklist_radius)
+      return true;
+  return false;
+}
+
+const FrontierGoal* ExplorationLoop::bestEligible(const std::vector<FrontierGoal>& frontiers, double now) const
+{
+  for (const auto& f : frontiers)  // ranked best first
+    if (!exhausted(f.viewpoint) && !blacklisted(f.viewpoint, now))
+      return &f;
+  return nullptr;
+}
+
+void ExplorationLoop::rememberBestDistance()
+{
+  if (!goal_)
+    return;
+  for (auto& v : visited_)
+    if (distance(v.where, *goal_) <= params_.frontier_match_radius)
+    {
+      v.best_distance = std::min(v.best_distance, best_distance_);
+      return;
+    }
+  constexpr std::size_t kKept = 16;  // recent goals are enough to tell a shuttle
+  if (visited_.size() >= kKept)
+    visited_.erase(visited_.begin());
+  visited_.push_back(Visited{*goal_, best_distance_});
+}
+
 LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
 {
   state_ = LoopState::kSelecting;
   if (!in.frontiers)
     return cmd;  // wait for the first frontiers
-  const FrontierGoal* best = nullptr;
-  std::size_t excluded_here = 0;
   exhausted_frontiers_ = 0;
+  std::size_t excluded_here = 0;
   for (const auto& f : *in.frontiers)
   {
     if (exhausted(f.viewpoint))
-    {
-      ++exhausted_frontiers_;
-      continue;  // seen from there already: neither a goal nor a reason not to complete
-    }
-    bool excluded = false;
-    for (const auto& b : blacklist_)
-      excluded = excluded || (b.until > in.now && distance(b.where, f.viewpoint) <= params_.blacklist_radius);
-    if (!excluded)
-    {
-      best = &f;
-      break;  // ranked best first
-    }
-    ++excluded_here;
+      ++exhausted_frontiers_;  // seen from there already: neither a goal nor a reason not to complete
+    else if (blacklisted(f.viewpoint, in.now))
+      ++excluded_here;
   }
+  const FrontierGoal* best = bestEligible(*in.frontiers, in.now);
   if (best == nullptr)
   {
     // Frontiers that failed recently and are still there: not complete. Blacklisted places that
@@ -219,33 +255,74 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   ever_had_frontiers_ = true;
   goal_ = best->viewpoint;
   goal_cost_ = best->cost;
-  goal_sent_at_ = in.now;
   best_distance_ = in.pose ? distance(*in.pose, *goal_) : std::numeric_limits<double>::infinity();
-  best_distance_at_ = in.now;
+  // A place chosen before keeps the closest approach it had: coming back to it is no progress
+  // until the robot gets closer than it ever was.
+  for (const auto& v : visited_)
+    if (distance(v.where, *goal_) <= params_.frontier_match_radius)
+      best_distance_ = std::min(best_distance_, v.best_distance);
+  // The clocks start with the first goal (and again after a pause).
+  if (last_progress_at_ < 0.0)
+    last_progress_at_ = in.now;
+  if (last_any_progress_at_ < 0.0)
+    last_any_progress_at_ = in.now;
   ++goals_sent_;
   state_ = LoopState::kPlanning;
   cmd.send_goal = goal_;
   return cmd;
 }
 
-LoopCommand ExplorationLoop::failGoal(const LoopInputs& in, Outcome why)
+LoopCommand ExplorationLoop::failGoal(const LoopInputs& in, Outcome why, LoopCommand cmd, bool select)
 {
-  LoopCommand cmd;
   last_failure_ = why;
   ++failures_;
   ++consecutive_failures_;
+  rememberBestDistance();
   const double until =
       params_.blacklist_duration > 0.0 ? in.now + params_.blacklist_duration : std::numeric_limits<double>::infinity();
   blacklist_.push_back(Blacklisted{*goal_, until});
   cmd.blacklist.push_back(*goal_);
   cmd.cancel_goal = true;
   goal_.reset();
+  // A failure is a decision: the next goal gets the whole timeout (the failed place is blacklisted,
+  // so this cannot be spent on it again).
+  last_progress_at_ = in.now;
   if (consecutive_failures_ >= static_cast<unsigned>(params_.max_consecutive_failures))
   {
     finish(LoopState::kFailed, why, cmd);
     return cmd;
   }
+  if (!select)
+  {
+    state_ = LoopState::kSelecting;
+    return cmd;
+  }
   return selectGoal(in, cmd);
+}
+
+bool ExplorationLoop::progressed(const LoopInputs& in)
+{
+  bool gained = false;
+  if (in.known_area >= 0.0)
+  {
+    if (progress_area_ < 0.0 || in.known_area > progress_area_ + params_.min_gain_area)
+    {
+      gained = progress_area_ >= 0.0;
+      progress_area_ = in.known_area;
+    }
+    else if (in.known_area < progress_area_)
+      progress_area_ = in.known_area;  // a smaller map (reset, new origin): measure from there
+  }
+  if (goal_ && in.pose)
+  {
+    const double d = distance(*in.pose, *goal_);
+    if (d < best_distance_ - params_.min_progress)
+    {
+      best_distance_ = d;
+      gained = true;
+    }
+  }
+  return gained;
 }
 
 LoopCommand ExplorationLoop::step(const LoopInputs& in)
@@ -275,20 +352,25 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
   switch (in.goal_status)
   {
     case GoalStatus::kSucceeded:
+    {
       consecutive_failures_ = 0;
+      last_progress_at_ = in.now;
       cmd.clear_blacklist_near = goal_;
-      if (params_.exhausted_radius > 0.0)
-        reached_.push_back(*goal_);
-      {
-        const auto reached = *goal_;
-        blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(),
-                                        [&](const Blacklisted& b) {
-                                          return distance(b.where, reached) <= params_.blacklist_radius;
-                                        }),
-                         blacklist_.end());
-      }
+      const auto reached = *goal_;
+      const double off = in.pose ? distance(*in.pose, reached) : std::numeric_limits<double>::infinity();
+      // Exhausted means the robot really stood there: a success that arrives with the robot
+      // elsewhere (a stale status) is no visit.
+      if (params_.exhausted_radius > 0.0 && off <= params_.reached_radius)
+        reached_.push_back(*in.pose);
+      blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(),
+                                      [&](const Blacklisted& b) {
+                                        return distance(b.where, reached) <= params_.blacklist_radius;
+                                      }),
+                       blacklist_.end());
+      rememberBestDistance();
       goal_.reset();
       return selectGoal(in, cmd);
+    }
     case GoalStatus::kPlanFailed:
       return failGoal(in, Outcome::kPlannerFailed);
     case GoalStatus::kBlocked:
@@ -300,14 +382,32 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
       break;
   }
 
-  // Progress: the robot's own approach to the goal.
-  const double d = distance(*in.pose, *goal_);
-  if (d < best_distance_ - params_.min_progress)
+  // Progress is what exploration gains; re-selecting a place is none.
+  if (progressed(in))
   {
-    best_distance_ = d;
-    best_distance_at_ = in.now;
+    last_progress_at_ = in.now;
+    last_any_progress_at_ = in.now;
+    stalls_in_row_ = 0;
   }
-  else if (in.now - best_distance_at_ > params_.progress_timeout)
+  else if (params_.stall_timeout > 0.0 && last_any_progress_at_ >= 0.0 &&
+           in.now - last_any_progress_at_ > params_.stall_timeout)
+  {
+    ++stalls_;
+    ++stalls_in_row_;
+    last_any_progress_at_ = in.now;
+    if (stalls_in_row_ > params_.max_stalls)
+    {
+      last_failure_ = Outcome::kStalled;
+      finish(LoopState::kFailed, Outcome::kStalled, cmd);
+      return cmd;
+    }
+    // Give the goal up and ask for an escape move; the next goal is chosen at the next step,
+    // once the wrapper has carried the move out (two drivers must never command at once).
+    LoopCommand recover;
+    recover.escape = true;
+    return failGoal(in, Outcome::kStalled, recover, false);
+  }
+  else if (in.now - last_progress_at_ > params_.progress_timeout)
   {
     return failGoal(in, Outcome::kNoProgress);
   }
@@ -319,6 +419,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
     {
       // The frontier was explored (or moved): a new goal, no blame.
       consecutive_failures_ = 0;
+      rememberBestDistance();
       goal_.reset();
       cmd.cancel_goal = true;
       return selectGoal(in, cmd);
@@ -329,14 +430,26 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
         goal_cost_ = f.cost;
         break;
       }
-    if (!fs.empty() && fs.front().cost + params_.switch_margin < goal_cost_ &&
-        distance(fs.front().viewpoint, *goal_) > params_.frontier_match_radius &&
+    // A voluntary switch: only to a frontier the loop would take itself, clearly better, not the
+    // current goal again, and not one it switched away from recently.
+    const FrontierGoal* best = bestEligible(fs, in.now);
+    const bool switched_from_recently =
+        best && std::any_of(switched_from_.begin(), switched_from_.end(), [&](const SwitchedFrom& w) {
+          return w.until > in.now && distance(w.where, best->viewpoint) <= params_.frontier_match_radius;
+        });
+    if (best && !switched_from_recently && best->cost + params_.switch_margin < goal_cost_ &&
+        distance(best->viewpoint, *goal_) > params_.frontier_match_radius &&
         in.now - last_switch_at_ >= params_.min_switch_interval)
     {
       last_switch_at_ = in.now;
       ++switches_;
+      switched_from_.erase(std::remove_if(switched_from_.begin(), switched_from_.end(),
+                                          [&](const SwitchedFrom& w) { return w.until <= in.now; }),
+                           switched_from_.end());
+      switched_from_.push_back(SwitchedFrom{*goal_, in.now + params_.switch_back_block});
+      rememberBestDistance();
+      // Replaced, not cancelled: the robot keeps driving until the new path is there.
       goal_.reset();
-      cmd.cancel_goal = true;
       return selectGoal(in, cmd);
     }
   }

@@ -4,9 +4,11 @@
 #include <explorer_msgs/ContactEvent.h>
 #include <explorer_msgs/ExplorationStatus.h>
 #include <explorer_msgs/FrontierArray.h>
+#include <explorer_msgs/NavigationResult.h>
 #include <explorer_msgs/PlannerStats.h>
 #include <geometry_msgs/PointStamped.h>
-#include <geometry_msgs/Twist.h>
+#include <explorer_msgs/ControllerStatus.h>
+#include <nav_msgs/Path.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
@@ -75,10 +77,13 @@ private:
     status_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("status", 10);
     done_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("done", 1, true);
     boundary_pub_ = pnh.advertise<visualization_msgs::Marker>("boundary", 1, true);
-    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    // Escape moves go to the controller as recovery paths (it follows the latest path it got).
+    escape_pub_ = nh.advertise<nav_msgs::Path>("escape_path", 1);
+    controller_sub_ = nh.subscribe("controller/status", 10, &ExplorationNodelet::onControllerStatus, this);
     map_sub_ = nh.subscribe("map", 1, &ExplorationNodelet::onMap, this);
     frontier_sub_ = nh.subscribe("frontiers", 1, &ExplorationNodelet::onFrontiers, this);
     stats_sub_ = nh.subscribe("planner/stats", 10, &ExplorationNodelet::onPlannerStats, this);
+    result_sub_ = nh.subscribe("planner/result", 10, &ExplorationNodelet::onNavigationResult, this);
     contacts_sub_ = nh.subscribe("contact_count", 10, &ExplorationNodelet::onContacts, this);
     clicked_sub_ = nh.subscribe("clicked_point", 10, &ExplorationNodelet::onClickedPoint, this);
     blacklist_client_ = nh.serviceClient<explorer_msgs::BlacklistGoal>("frontiers/blacklist");
@@ -110,6 +115,11 @@ private:
     pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
     pnh.param("exhausted_radius", p.exhausted_radius, p.exhausted_radius);
     pnh.param("blacklist_retries", p.blacklist_retries, p.blacklist_retries);
+    pnh.param("min_gain_area", p.min_gain_area, p.min_gain_area);
+    pnh.param("stall_timeout", p.stall_timeout, p.stall_timeout);
+    pnh.param("max_stalls", p.max_stalls, p.max_stalls);
+    pnh.param("switch_back_block", p.switch_back_block, p.switch_back_block);
+    pnh.param("reached_radius", p.reached_radius, p.reached_radius);
     pnh.param("rate", rate_, 2.0);
     pnh.param("autostart", autostart_, true);
     pnh.param("return_to_start", return_to_start_, false);
@@ -184,6 +194,18 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++plans_;
+  }
+
+  /// The planner's typed outcome of a goal, keyed by the goal's stamp: only the current goal's counts.
+  void onNavigationResult(const explorer_msgs::NavigationResult::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!goal_active_ || msg->goal_stamp != goal_.header.stamp)
+      return;
+    result_ = *msg;
+    if (msg->code != explorer_msgs::NavigationResult::SUCCEEDED)
+      NODELET_WARN("explorer: goal (%.2f, %.2f) ended: code %u: %s", goal_.pose.position.x, goal_.pose.position.y,
+                   msg->code, msg->message.c_str());
   }
 
   void onContacts(const std_msgs::UInt32::ConstPtr& msg)
@@ -269,25 +291,42 @@ private:
 
   double now() const { return ros::Time::now().toSec(); }
 
-  GoalStatus goalStatus()
+  /// The current goal's status: from the planner's typed result for this very goal (matched by
+  /// its stamp), never from text, never from an earlier goal's.
+  GoalStatus goalStatus(double now)
   {
     if (!goal_active_)
       return GoalStatus::kNone;
-    const auto state = move_base_->getState();
-    if (state == actionlib::SimpleClientGoalState::SUCCEEDED)
-      return GoalStatus::kSucceeded;
-    if (state == actionlib::SimpleClientGoalState::ABORTED || state == actionlib::SimpleClientGoalState::REJECTED ||
-        state == actionlib::SimpleClientGoalState::LOST)
+    if (result_)
     {
-      // The planner's abort text begins with its typed status ("planner: goal_invalid: ...");
-      // anything that failed before driving counts as a planning failure.
-      const std::string text = state.getText();
-      return text.find("plan") != std::string::npos || text.find("invalid") != std::string::npos ||
-                     text.find("no_solution") != std::string::npos
-                 ? GoalStatus::kPlanFailed
-                 : GoalStatus::kBlocked;
+      switch (result_->code)
+      {
+        case explorer_msgs::NavigationResult::SUCCEEDED:
+          return GoalStatus::kSucceeded;
+        case explorer_msgs::NavigationResult::GOAL_INVALID:
+        case explorer_msgs::NavigationResult::START_INVALID:
+        case explorer_msgs::NavigationResult::NO_SOLUTION:
+        case explorer_msgs::NavigationResult::NO_MAP:
+          return GoalStatus::kPlanFailed;
+        default:  // blocked, controller failed, preempted or cancelled by someone else
+          return GoalStatus::kBlocked;
+      }
     }
-    return GoalStatus::kActive;
+    const auto state = move_base_->getState();
+    if (!state.isDone())
+    {
+      done_without_result_since_ = -1.0;
+      return GoalStatus::kActive;
+    }
+    // The action ended but its typed result has not arrived (or was lost): give it a moment.
+    constexpr double kResultWait = 2.0;  // [s]
+    if (done_without_result_since_ < 0.0)
+      done_without_result_since_ = now;
+    if (now - done_without_result_since_ < kResultWait)
+      return GoalStatus::kActive;
+    NODELET_WARN("explorer: goal ended (%s: %s) without a typed result from the planner", state.toString().c_str(),
+                 state.getText().c_str());
+    return state == actionlib::SimpleClientGoalState::SUCCEEDED ? GoalStatus::kSucceeded : GoalStatus::kBlocked;
   }
 
   void onTimer(const ros::TimerEvent&)
@@ -321,7 +360,8 @@ private:
     }
     in.frontiers = frontiers_;
     in.blacklisted_frontiers = blacklisted_frontiers_;
-    in.goal_status = goalStatus();
+    in.goal_status = goalStatus(in.now);
+    in.known_area = coverage_.known_m2;
 
     if (returning_)
     {
@@ -335,7 +375,16 @@ private:
     }
 
     if (recovery_)
-      return;  // the recovery timer drives; the loop resumes when it is done
+      return;  // the controller drives the escape path; the loop resumes when it is done
+    if (escape_pending_)
+    {
+      constexpr double kCancelSettle = 1.0;  // [s]
+      if (in.now - escape_pending_at_ < kCancelSettle)
+        return;
+      escape_pending_ = false;
+      if (in.pose && startRecovery(*in.pose))
+        return;
+    }
     if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && needsRecovery(in.goal_status, *in.pose))
     {
       recovery_done_for_goal_ = true;
@@ -345,7 +394,17 @@ private:
 
     const LoopState before = loop_->state();
     const LoopCommand cmd = loop_->step(in);
+    if (cmd.escape)
+      NODELET_WARN("explorer: stalled (no new area and no approach for %.0f s, stall %u): giving up the goal",
+                   loop_params_.stall_timeout, loop_->stalls());
     apply(cmd);
+    if (cmd.escape && !cmd.finished && recovery_enabled_)
+    {
+      // After the planner has stopped the cancelled goal (its empty path must not arrive after
+      // the escape path and cancel it).
+      escape_pending_ = true;
+      escape_pending_at_ = in.now;
+    }
     if (!loop_->goal())
       goal_active_ = false;
     if (loop_->state() != before)
@@ -410,10 +469,17 @@ private:
   {
     move_base_msgs::MoveBaseGoal g;
     g.target_pose.header.frame_id = map_frame_;
-    g.target_pose.header.stamp = ros::Time::now();
+    // The stamp names the goal: the planner's typed result carries it back. Strictly increasing,
+    // so that no result of an earlier goal can be taken for this one's.
+    ros::Time stamp = ros::Time::now();
+    if (stamp <= goal_.header.stamp)
+      stamp = goal_.header.stamp + ros::Duration(0, 1);
+    g.target_pose.header.stamp = stamp;
     g.target_pose.pose = explorer_ros::toRos(goal);
     move_base_->sendGoal(g);
     goal_active_ = true;
+    result_.reset();
+    done_without_result_since_ = -1.0;
     recovery_done_for_goal_ = false;
     goal_ = g.target_pose;
     NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
@@ -502,12 +568,11 @@ private:
       no_solution_streak_ = 0;
     if (status == GoalStatus::kBlocked)
       return true;
-    if (status != GoalStatus::kPlanFailed || !goal_active_)
+    if (status != GoalStatus::kPlanFailed || !goal_active_ || !result_)
       return false;
-    const std::string text = move_base_->getState().getText();
-    if (text.find("START_INVALID") != std::string::npos)
+    if (result_->code == explorer_msgs::NavigationResult::START_INVALID)
       return true;
-    if (text.find("NO_SOLUTION") == std::string::npos)
+    if (result_->code != explorer_msgs::NavigationResult::NO_SOLUTION)
       return false;
     constexpr double kSameSpot = 0.3;  // [m]
     const bool same_spot = no_solution_streak_ > 0 &&
@@ -532,57 +597,59 @@ private:
       NODELET_WARN("explorer: stuck at (%.2f, %.2f) and no escape move gains clearance", pose.x, pose.y);
       return false;
     }
-    NODELET_WARN("explorer: recovering at (%.2f, %.2f): %s %.2f m towards %.2f rad (+%.2f m clearance)", pose.x,
-                 pose.y, move->reverse ? "backing" : "driving", move->distance, move->direction,
-                 move->clearance_gain);
-    escape_ = *move;
-    escape_start_ = pose;
+    NODELET_WARN("explorer: recovering at (%.2f, %.2f): %.2f m towards %.2f rad (+%.2f m clearance)", pose.x, pose.y,
+                 move->distance, move->direction, move->clearance_gain);
+    // The move goes out as a path to the controller, the robot's one source of cmd_vel: its
+    // collision check applies, and nothing else commands the robot meanwhile.
+    escape_stamp_ = ros::Time::now() + ros::Duration(0, 1);
+    escape_pub_.publish(explorer_ros::toRos(escapePath(pose, *move), map_frame_, escape_stamp_));
     recovery_started_at_ = now();
-    recovery_turning_ = true;
     recovery_ = true;
     recovery_timer_.start();
     return true;
   }
 
+  /// The controller's word on the escape path (a status names the path it is about).
+  void onControllerStatus(const explorer_msgs::ControllerStatus::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!recovery_ || msg->path_stamp != escape_stamp_)
+      return;
+    switch (msg->state)
+    {
+      case explorer_msgs::ControllerStatus::REACHED:
+        NODELET_INFO("explorer: recovery done");
+        endRecovery(false);
+        break;
+      case explorer_msgs::ControllerStatus::BLOCKED:
+      case explorer_msgs::ControllerStatus::FAILED:
+        NODELET_WARN("explorer: recovery ended early: controller %s: %s",
+                     msg->state == explorer_msgs::ControllerStatus::BLOCKED ? "blocked" : "failed",
+                     msg->message.c_str());
+        endRecovery(true);
+        break;
+      default:
+        break;
+    }
+  }
+
   void onRecoveryTimer(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!recovery_)
-      return;
-    constexpr double kTurnRate = 0.8;   // [rad/s]
-    constexpr double kSpeed = 0.1;      // [m/s]
-    constexpr double kTimeout = 15.0;   // [s]
-    explorer_core::Pose2D pose;
-    std::string error;
-    geometry_msgs::Twist cmd;
-    const bool have_pose = explorer_ros::lookupPose2D(tf_, map_frame_, base_frame_, ros::Time(0), pose, error);
-    if (!have_pose || now() - recovery_started_at_ > kTimeout)
+    constexpr double kTimeout = 15.0;  // [s]
+    if (recovery_ && now() - recovery_started_at_ > kTimeout)
     {
-      NODELET_WARN("explorer: recovery ended early: %s", have_pose ? "timeout" : error.c_str());
-      endRecovery();
-      return;
+      NODELET_WARN("explorer: recovery ended early: not done after %.0f s", kTimeout);
+      endRecovery(true);
     }
-    const double heading_error = explorer_core::normalizeAngle(escape_.heading - pose.yaw);
-    if (recovery_turning_ && std::abs(heading_error) > 0.1)
-      cmd.angular.z = std::clamp(2.0 * heading_error, -kTurnRate, kTurnRate);
-    else
-    {
-      recovery_turning_ = false;
-      const double moved = std::hypot(pose.x - escape_start_.x, pose.y - escape_start_.y);
-      if (moved >= escape_.distance)
-      {
-        NODELET_INFO("explorer: recovery done at (%.2f, %.2f)", pose.x, pose.y);
-        endRecovery();
-        return;
-      }
-      cmd.linear.x = escape_.reverse ? -kSpeed : kSpeed;
-    }
-    cmd_pub_.publish(cmd);
   }
 
-  void endRecovery()
+  /// With `stop`, the controller gets an empty path (it stops); after REACHED it has stopped.
+  void endRecovery(bool stop)
   {
-    cmd_pub_.publish(geometry_msgs::Twist());
+    if (stop)
+      escape_pub_.publish(explorer_ros::toRos(std::vector<explorer_core::Pose2D>{}, map_frame_,
+                                              ros::Time::now() + ros::Duration(0, 2)));
     recovery_timer_.stop();
     recovery_ = false;
     ++recoveries_;
@@ -631,6 +698,8 @@ private:
   bool return_to_start_{false};
   bool returning_{false};
   bool goal_active_{false};
+  std::optional<explorer_msgs::NavigationResult> result_;  ///< the planner's result for goal_, once it came
+  double done_without_result_since_{-1.0};
   double started_at_{-1.0};
   explorer_core::Pose2D start_pose_;
   geometry_msgs::PoseStamped goal_;
@@ -640,21 +709,22 @@ private:
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<MoveBaseClient> move_base_;
   ros::Publisher status_pub_, done_pub_, boundary_pub_;
-  ros::Subscriber map_sub_, frontier_sub_, stats_sub_, contacts_sub_, clicked_sub_;
+  ros::Subscriber map_sub_, frontier_sub_, stats_sub_, result_sub_, contacts_sub_, clicked_sub_;
   ros::ServiceClient blacklist_client_;
   std::vector<ros::ServiceServer> services_;
   ros::Timer timer_, status_timer_, recovery_timer_;
-  ros::Publisher cmd_pub_;
+  ros::Publisher escape_pub_;
+  ros::Subscriber controller_sub_;
+  ros::Time escape_stamp_;  ///< stamp of the escape path being driven
+  bool escape_pending_{false};  ///< a stall asked for an escape move, started once the goal is cancelled
+  double escape_pending_at_{0.0};
   double robot_radius_{0.177};
   bool recovery_enabled_{true};
   bool recovery_{false};
-  bool recovery_turning_{false};
   bool recovery_done_for_goal_{false};
   unsigned no_solution_streak_{0};       ///< goals in a row without a path from about the same spot
   explorer_core::Pose2D no_solution_at_;  ///< where the last of them failed
   unsigned recoveries_{0};
-  EscapeMove escape_;
-  explorer_core::Pose2D escape_start_;
   double recovery_started_at_{0.0};
 };
 

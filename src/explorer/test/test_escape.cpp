@@ -61,6 +61,23 @@ TEST(PlanEscape, NothingToGainInTheOpen)
   EXPECT_FALSE(explorer::planEscape(room.field, room.grid.geometry, Pose2D{std::nan(""), 2.0, 0.0}, 0.177));
 }
 
+TEST(EscapePath, StraightFromTheRobotAlongTheMoveFacingIt)
+{
+  explorer::EscapeMove m;
+  m.direction = M_PI;  // behind a robot facing +x
+  m.distance = 0.3;
+  m.reverse = true;
+  const auto path = explorer::escapePath(explorer_core::Pose2D{1.0, 2.0, 0.0}, m, 0.05);
+  ASSERT_EQ(path.size(), 7u);
+  EXPECT_NEAR(path.front().x, 1.0, 1e-9);
+  EXPECT_NEAR(path.back().x, 0.7, 1e-9);
+  EXPECT_NEAR(path.back().y, 2.0, 1e-9);
+  for (const auto& p : path)
+    EXPECT_NEAR(std::abs(p.yaw), M_PI, 1e-9) << "driven facing the move, not backwards";
+  m.distance = 0.0;
+  EXPECT_TRUE(explorer::escapePath(explorer_core::Pose2D{}, m).empty());
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

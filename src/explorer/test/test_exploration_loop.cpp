@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "explorer/exploration_loop.h"
 
 using explorer::ExplorationLoop;
@@ -280,6 +282,196 @@ TEST(ExplorationLoop, AFrontierStillThereAtAReachedViewpointIsExhausted)
   cmd = plain.step(ready(5.0, {a_again, kB}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.2);
+}
+
+TEST(ExplorationLoop, NeverResendsTheCurrentGoalWhenTheBestRankedFrontierIsExhausted)
+{
+  // The livelock of issue #10: the frontier node ranks first a frontier the loop has exhausted; a
+  // "switch" to it used to select the current goal again, resend it and reset the watchdog.
+  LoopParams p;
+  p.progress_timeout = 10.0;
+  p.min_switch_interval = 0.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB}));
+  const FrontierGoal a_exhausted{Pose2D{3.1, 0, 0}, 0.1};
+  ASSERT_TRUE(loop.step(ready(1.0, {a_exhausted, kB}, GoalStatus::kSucceeded, Pose2D{3, 0, 0})).send_goal);
+  ASSERT_DOUBLE_EQ(loop.goal()->y, 5.0);
+  unsigned resent = 0;
+  LoopCommand cmd;
+  double t = 1.0;
+  // The robot stands still at (3, 0): no approach, no gain.
+  while (t < 30.0 && cmd.blacklist.empty())
+  {
+    t += 0.5;
+    cmd = loop.step(ready(t, {a_exhausted, kB}, GoalStatus::kActive, Pose2D{3, 0, 0}));
+    resent += cmd.send_goal && cmd.blacklist.empty() ? 1 : 0;
+  }
+  EXPECT_EQ(resent, 0u) << "the current goal was sent again";
+  EXPECT_EQ(loop.switches(), 0u);
+  ASSERT_EQ(cmd.blacklist.size(), 1u) << "the watchdog never fired";
+  EXPECT_NEAR(t, 11.5, 0.6);
+  EXPECT_EQ(loop.lastFailure(), Outcome::kNoProgress);
+}
+
+TEST(ExplorationLoop, DoesNotShuttleBetweenTwoFrontiers)
+{
+  LoopParams p;
+  p.switch_margin = 1.0;
+  p.min_switch_interval = 5.0;
+  p.switch_back_block = 60.0;
+  ExplorationLoop loop{p};
+  const FrontierGoal a{Pose2D{10, 0, 0}, 10.0};
+  const FrontierGoal b{Pose2D{-5, 0, 0}, 5.0};
+  loop.step(ready(0.0, {a, b}));  // (the frontier node's ranking put A first at first)
+  ASSERT_DOUBLE_EQ(loop.goal()->x, 10.0);
+  // B becomes much better: switch once.
+  auto cmd = loop.step(ready(6.0, {b, a}, GoalStatus::kActive, Pose2D{0.5, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, -5.0);
+  EXPECT_FALSE(cmd.cancel_goal) << "a switch replaces the goal; it does not stop the robot first";
+  // Costs cross back and forth as the robot turns: no switch back to A within the block.
+  const FrontierGoal a_cheap{Pose2D{10, 0, 0}, 1.0};
+  const FrontierGoal b_dear{Pose2D{-5, 0, 0}, 8.0};
+  unsigned sent = 0;
+  for (double t = 12.0; t < 60.0; t += 6.0)
+  {
+    sent += loop.step(ready(t, {a_cheap, b_dear}, GoalStatus::kActive, Pose2D{0.5 - 0.3 * t / 6.0, 0, 0})).send_goal
+                ? 1
+                : 0;
+    sent += loop.step(ready(t + 3, {b, a}, GoalStatus::kActive, Pose2D{0.5 - 0.3 * t / 6.0, 0, 0})).send_goal ? 1 : 0;
+  }
+  EXPECT_EQ(sent, 0u);
+  EXPECT_EQ(loop.switches(), 1u);
+  EXPECT_DOUBLE_EQ(loop.goal()->x, -5.0);
+}
+
+TEST(ExplorationLoop, ALateSuccessWithTheRobotElsewhereIsNoVisit)
+{
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  // "Succeeded" arrives while the robot is still 2 m from A: A is not exhausted ...
+  auto cmd = loop.step(ready(2.0, {kA, kB}, GoalStatus::kSucceeded, Pose2D{1, 0, 0}));
+  EXPECT_EQ(loop.exhaustedFrontiers(), 0u);
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.0) << "A is still to be seen from where it was chosen";
+  // ... and a map with only A left is not complete.
+  cmd = loop.step(ready(3.0, {kA}, GoalStatus::kActive, Pose2D{1.5, 0, 0}));
+  EXPECT_FALSE(cmd.finished);
+}
+
+TEST(ExplorationLoop, NewlyKnownAreaIsProgress)
+{
+  LoopParams p;
+  p.progress_timeout = 10.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB}));
+  // Standing still (say, turning in place) while the map grows: no timeout.
+  for (double t = 0.5; t <= 30.0; t += 0.5)
+  {
+    LoopInputs in = ready(t, {kA, kB}, GoalStatus::kActive, Pose2D{0, 0, 0});
+    in.known_area = 10.0 + t;
+    ASSERT_TRUE(loop.step(in).blacklist.empty()) << "at t = " << t;
+  }
+  // The map stops growing: the timeout runs from the last gain.
+  LoopCommand cmd;
+  double t = 30.0;
+  while (t < 60.0 && cmd.blacklist.empty())
+  {
+    t += 0.5;
+    LoopInputs in = ready(t, {kA, kB}, GoalStatus::kActive, Pose2D{0, 0, 0});
+    in.known_area = 40.0;
+    cmd = loop.step(in);
+  }
+  ASSERT_EQ(cmd.blacklist.size(), 1u);
+  EXPECT_NEAR(t, 40.5, 0.6);
+}
+
+TEST(ExplorationLoop, ComingBackToAPlaceIsNoProgress)
+{
+  LoopParams p;
+  p.progress_timeout = 10.0;
+  p.min_switch_interval = 0.0;
+  ExplorationLoop loop{p};
+  const FrontierGoal far{Pose2D{6, 0, 0}, 6.0};
+  loop.step(ready(0.0, {far, kB}));
+  // The robot gets to 2 m of it, then its frontier vanishes for a moment (B is taken) ...
+  loop.step(ready(4.0, {far, kB}, GoalStatus::kActive, Pose2D{4, 0, 0}));
+  ASSERT_TRUE(loop.step(ready(5.0, {kB}, GoalStatus::kActive, Pose2D{4, 0, 0})).send_goal);
+  // ... and comes back as the best one: taken again, but being 2 m, then 3 m from it (never
+  // closer than it was) gains nothing, so the watchdog runs from the last real progress (t = 4).
+  ASSERT_TRUE(loop.step(ready(6.0, {far}, GoalStatus::kActive, Pose2D{4, 0, 0})).send_goal);
+  LoopCommand cmd;
+  double t = 6.0;
+  while (t < 30.0 && cmd.blacklist.empty())
+  {
+    t += 0.5;
+    cmd = loop.step(ready(t, {far, kB}, GoalStatus::kActive, Pose2D{3, 0, 0}));
+  }
+  ASSERT_EQ(cmd.blacklist.size(), 1u);
+  EXPECT_NEAR(t, 14.5, 0.6);
+}
+
+TEST(ExplorationLoop, StallsAreRecoveredThenEndTheExplorationAsStalled)
+{
+  LoopParams p;
+  p.progress_timeout = 1000.0;  // only the loop-level detector acts here
+  p.stall_timeout = 20.0;
+  p.max_stalls = 2;
+  p.max_consecutive_failures = 100;
+  ExplorationLoop loop{p};
+  std::vector<FrontierGoal> many;
+  for (int i = 0; i < 10; ++i)
+    many.push_back(FrontierGoal{Pose2D{3.0 + 2.0 * i, 0, 0}, 3.0 + i});
+  loop.step(ready(0.0, many));
+  unsigned escapes = 0;
+  double t = 0.0;
+  LoopCommand cmd;
+  while (t < 200.0 && !cmd.finished)
+  {
+    t += 0.5;
+    cmd = loop.step(ready(t, many, GoalStatus::kActive, Pose2D{0, 0, 0}));
+    if (cmd.escape)
+    {
+      ++escapes;
+      EXPECT_EQ(cmd.blacklist.size(), 1u) << "a stall gives the goal up";
+      EXPECT_TRUE(cmd.cancel_goal);
+      EXPECT_FALSE(cmd.send_goal) << "the escape move comes first";
+      t += 0.5;
+      cmd = loop.step(ready(t, many, GoalStatus::kNone, Pose2D{0, 0, 0}));
+      EXPECT_TRUE(cmd.send_goal) << "then another frontier";
+    }
+  }
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(escapes, 2u);
+  EXPECT_EQ(loop.stalls(), 3u);
+  EXPECT_EQ(loop.outcome(), Outcome::kStalled);
+  EXPECT_EQ(loop.state(), LoopState::kFailed);
+  EXPECT_NEAR(t, 60.5, 1.1);
+}
+
+TEST(ExplorationLoop, ProgressResetsTheStallCount)
+{
+  LoopParams p;
+  p.progress_timeout = 1000.0;
+  p.stall_timeout = 20.0;
+  p.max_stalls = 1;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA, kB, kC}));
+  LoopCommand cmd;
+  double t = 0.0;
+  double area = 5.0;
+  // Stall, recover, gain, stall, recover, gain ...: never ends.
+  while (t < 200.0)
+  {
+    t += 0.5;
+    if (std::fmod(t, 30.0) == 0.0)
+      area += 5.0;
+    LoopInputs in = ready(t, {kA, kB, kC}, GoalStatus::kActive, Pose2D{0, 0, 0});
+    in.known_area = area;
+    cmd = loop.step(in);
+    ASSERT_FALSE(cmd.finished) << "at t = " << t;
+  }
+  EXPECT_GT(loop.stalls(), 3u);
 }
 
 TEST(LoopParams, ValidationNamesTheValue)

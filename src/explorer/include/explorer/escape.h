@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -35,5 +36,14 @@ struct EscapeMove
 std::optional<EscapeMove> planEscape(const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
                                      const explorer_core::Pose2D& robot, double robot_radius, double distance = 0.3,
                                      double min_gain = 0.03);
+
+/**
+ * The move as a path for the path-following controller (the robot's one source of cmd_vel): poses
+ * every `spacing` [m] from the robot's position along `move.direction`, each heading along it. A
+ * round robot first turns in place to face it (turning sweeps nothing), then drives forward; a
+ * move behind the robot is driven facing it rather than backwards.
+ */
+std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot, const EscapeMove& move,
+                                              double spacing = 0.05);
 
 }  // namespace explorer

@@ -36,6 +36,7 @@ enum class Outcome
   kPlannerFailed,   ///< the last goal could not be planned
   kBlocked,         ///< the last goal was blocked on the way
   kNoProgress,      ///< the last goal saw no progress within the timeout
+  kStalled,         ///< frontiers remain, but nothing was gained (area, approach) through max_stalls recoveries
   kMaxTime,
   kStopped
 };
@@ -64,8 +65,21 @@ struct LoopParams
 {
   double blacklist_radius{0.6};        ///< [m] around a failed goal
   double blacklist_duration{180.0};    ///< [s]; 0 = for ever
-  double progress_timeout{25.0};       ///< [s] without approaching the goal by min_progress -> give up on it
+  /// [s] without progress -> give up on the goal. Progress is what exploration gains: min_gain_area
+  /// of newly known area, or an approach by min_progress to the goal beyond the closest the robot
+  /// ever came to it (so re-selecting the same place, or alternating between two, is no progress).
+  double progress_timeout{25.0};
   double min_progress{0.25};           ///< [m]
+  double min_gain_area{0.5};           ///< [m^2] of newly known area that counts as progress
+  /// [s] Loop-level stall: no progress at all (no gain, no approach) for this long while frontiers
+  /// remain, whatever the goals did meanwhile -> a recovery (the goal is blacklisted, an escape
+  /// move is asked for, another frontier is taken); after max_stalls of them in a row the
+  /// exploration ends as stalled. 0: off.
+  double stall_timeout{60.0};
+  int max_stalls{3};
+  /// [s] a goal given up for a better one is not switched back to voluntarily for this long (two
+  /// frontiers whose costs cross as the robot turns must not make it shuttle between them).
+  double switch_back_block{60.0};
   double frontier_match_radius{0.75};  ///< [m]: the current goal's frontier still exists if one lies this close
   double switch_margin{1.0};           ///< cost units a new frontier must beat the current one by
   double min_switch_interval{5.0};     ///< [s] between voluntary goal switches
@@ -76,6 +90,10 @@ struct LoopParams
   /// desk seen at a grazing angle stays a frontier for ever). It is never selected again, and does
   /// not keep the exploration from completing. 0: off.
   double exhausted_radius{0.5};
+  /// [m] a goal counts as reached (and its frontier as exhausted) only when the robot stands
+  /// within this of it as the success arrives; a success status that arrives late, with the robot
+  /// elsewhere, is not a visit.
+  double reached_radius{0.5};
   /// When only blacklisted frontiers are left, the blacklist is cleared (here and in the frontier
   /// node) and they are tried again, at most this many times in an exploration; then the
   /// exploration ends as all_blacklisted. A goal that failed once (a sensor hiccup, an unlucky
@@ -97,6 +115,8 @@ struct LoopInputs
   /// node): when nothing else is left, the exploration ends as all_blacklisted, not complete.
   std::size_t blacklisted_frontiers{0};
   GoalStatus goal_status{GoalStatus::kNone};
+  /// [m^2] known area of the map (free + occupied); < 0: not measured (no area-based progress).
+  double known_area{-1.0};
 };
 
 /// What the loop asks its wrapper to do after a step.
@@ -110,6 +130,9 @@ struct LoopCommand
   std::optional<explorer_core::Pose2D> clear_blacklist_near;
   /// Only blacklisted frontiers are left: clear the whole blacklist and try them again.
   bool clear_blacklist_all{false};
+  /// The loop stalled: an escape move (out of a tight spot) before the next goal, which the loop
+  /// selects at its next step.
+  bool escape{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 
@@ -135,6 +158,8 @@ public:
   unsigned failures() const { return failures_; }
   unsigned goalsSent() const { return goals_sent_; }
   unsigned switches() const { return switches_; }
+  /// Stall recoveries so far.
+  unsigned stalls() const { return stalls_; }
   /// Frontiers left out of the last selection because their viewpoint was already reached.
   std::size_t exhaustedFrontiers() const { return exhausted_frontiers_; }
   /// Blacklist entries the loop made that have not expired at `now`.
@@ -147,10 +172,28 @@ private:
     double until;
   };
 
+  struct Visited
+  {
+    explorer_core::Pose2D where;
+    double best_distance;  ///< the closest the robot came to it [m]
+  };
+  struct SwitchedFrom
+  {
+    explorer_core::Pose2D where;
+    double until;
+  };
+
   LoopCommand selectGoal(const LoopInputs& in, LoopCommand cmd);
-  LoopCommand failGoal(const LoopInputs& in, Outcome why);
+  /// Blacklists the goal; then selects the next one, unless `select` is false.
+  LoopCommand failGoal(const LoopInputs& in, Outcome why, LoopCommand cmd = LoopCommand(), bool select = true);
   bool frontierStillThere(const std::vector<FrontierGoal>& frontiers) const;
   bool exhausted(const explorer_core::Pose2D& viewpoint) const;
+  bool blacklisted(const explorer_core::Pose2D& viewpoint, double now) const;
+  /// The best frontier the loop itself would take (not exhausted, not blacklisted), or null.
+  const FrontierGoal* bestEligible(const std::vector<FrontierGoal>& frontiers, double now) const;
+  /// Progress towards the goal or in known area since the last step; updates the records.
+  bool progressed(const LoopInputs& in);
+  void rememberBestDistance();
   void finish(LoopState s, Outcome o, LoopCommand& cmd);
 
   LoopParams params_;
@@ -160,9 +203,14 @@ private:
   Outcome last_failure_{Outcome::kRunning};
   std::optional<explorer_core::Pose2D> goal_;
   double goal_cost_{0.0};
-  double goal_sent_at_{0.0};
   double best_distance_{0.0};
-  double best_distance_at_{0.0};
+  double last_progress_at_{-1.0};  ///< goal watchdog: last gain or approach (not reset by a switch)
+  double last_any_progress_at_{-1.0};  ///< stall detector: idem, reset by nothing but progress
+  double progress_area_{-1.0};     ///< known area at the last area progress [m^2]
+  unsigned stalls_{0};
+  int stalls_in_row_{0};
+  std::vector<Visited> visited_;   ///< recent goals and the closest approach to each
+  std::vector<SwitchedFrom> switched_from_;
   double last_switch_at_{-1e9};
   double started_at_{-1.0};
   unsigned failures_{0};

@@ -2,6 +2,9 @@
 # come from the robot profile (turtlebot2_kobuki.yaml), loaded into the same namespace.
 world: ""                    # map_server YAML of the world: set by the launch file
 unknown_is_obstacle: true    # unknown cells are solid (closes a real building's SLAM map)
+outside_is_obstacle: true    # beyond the image is a wall to the robot AND the lidar (beams return the
+                             # image border's range, as Stage's floorplan boundary); false: free space
+                             # to both (the robot may drive off the image, beams leaving it return nothing)
 start_x: 0.0                 # [m] world frame; set per world by the launch file
 start_y: 0.0
 start_yaw: 0.0               # [rad]

@@ -35,7 +35,6 @@ void LaserModel::scan(const World& world, const explorer_core::Pose2D& laser_pos
   const float no_return =
       config_.no_return_as_range_max ? static_cast<float>(config_.range_max) : std::numeric_limits<float>::infinity();
   const bool noisy = config_.noise_stddev > 0.0;
-  const explorer_core::DistanceRayCaster& caster = world.caster();
   const double c = std::cos(laser_pose.yaw), s = std::sin(laser_pose.yaw);
   for (int i = 0; i < config_.beams; ++i)
   {
@@ -43,7 +42,7 @@ void LaserModel::scan(const World& world, const explorer_core::Pose2D& laser_pos
     const std::size_t k = static_cast<std::size_t>(i);
     const double ux = c * cos_[k] - s * sin_[k];
     const double uy = s * cos_[k] + c * sin_[k];
-    const explorer_core::RayHit hit = caster.cast(laser_pose.x, laser_pose.y, ux, uy, config_.range_max);
+    const explorer_core::RayHit hit = world.cast(laser_pose.x, laser_pose.y, ux, uy, config_.range_max);
     float r;
     if (!hit.hit)
       r = no_return;

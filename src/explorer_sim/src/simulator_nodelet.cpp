@@ -88,7 +88,7 @@ private:
     }
     World world;
     std::string error;
-    if (!World::load(params_.world, params_.unknown_is_obstacle, world, error))
+    if (!World::load(params_.world, params_.unknown_is_obstacle, params_.outside_is_obstacle, world, error))
     {
       NODELET_FATAL("sim: cannot load world: %s; not starting", error.c_str());
       return;

@@ -12,6 +12,8 @@ struct SimulatorParams
   // World
   std::string world;               ///< map_server YAML of the world (required; set by the launch file)
   bool unknown_is_obstacle{true};  ///< unknown cells are solid (closes a real building's SLAM map)
+  /// Beyond the image is a wall to the robot and the lidar alike (true), or free space to both (false).
+  bool outside_is_obstacle{true};
   double start_x{0.0};             ///< start pose, world frame [m]
   double start_y{0.0};             ///< [m]
   double start_yaw{0.0};           ///< [rad]
@@ -95,6 +97,7 @@ void readParams(Get&& get, SimulatorParams& p)
 {
   get("world", p.world);
   get("unknown_is_obstacle", p.unknown_is_obstacle);
+  get("outside_is_obstacle", p.outside_is_obstacle);
   get("start_x", p.start_x);
   get("start_y", p.start_y);
   get("start_yaw", p.start_yaw);

@@ -1,5 +1,6 @@
 #include "explorer_sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -156,8 +157,29 @@ StepOutputs Simulator::step()
   const double limit = r + params_.contact_release_distance;
   const double c_after = world_.clearance(after.x, after.y, limit);
   // A step into overlap is refused, unless it frees a robot that was placed overlapping.
-  const bool blocked =
-      c_after < r && c_after <= world_.clearance(before.x, before.y, limit) && (after.x != before.x || after.y != before.y);
+  double c_before = -1.0;  // computed when needed: most steps are nowhere near an obstacle
+  auto into = [&](double c) {
+    if (c >= r)
+      return false;
+    if (c_before < 0.0)
+      c_before = world_.clearance(before.x, before.y, limit);
+    return c <= c_before;
+  };
+  bool blocked = false;
+  if (after.x != before.x || after.y != before.y)
+  {
+    // A disc that moves farther than its radius in one step (fast robot, slow physics) could jump
+    // a thin wall between two overlap-free poses. Poses at most a radius apart along the arc cover
+    // the path: a wall that crosses it lies within a radius of one of them.
+    const double travel = std::abs(robot_.linearVelocity()) * dt;
+    const int n = static_cast<int>(std::min(std::ceil(travel / r), 10000.0));
+    for (int k = 1; k < n && !blocked; ++k)
+    {
+      const Pose2D p = robot_.predict(dt * k / n);
+      blocked = into(world_.clearance(p.x, p.y, limit));
+    }
+    blocked = blocked || into(c_after);
+  }
   double c_now;
   if (blocked)
   {

@@ -1,0 +1,7 @@
+# fine_cave: organic cave, curved walls one pixel thick (scripts/make_corpus.py)
+image: fine_cave.pgm
+resolution: 0.025
+origin: [-0.200, -0.200, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,7 @@
+# office_16b: offices: 1.8 m corridor, 16 rooms with 0.8-0.9 m doors (scripts/make_corpus.py)
+image: office_16b.pgm
+resolution: 0.05
+origin: [-0.300, -0.300, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

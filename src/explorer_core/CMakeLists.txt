@@ -31,11 +31,19 @@ add_library(${PROJECT_NAME}
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBS} yaml-cpp)
 
+# The seeable-area scorer of scripts/bench explore: a ROS-free command-line tool on the core's ray
+# casting and map loading; its code stays out of the library, which no node needs it in.
+add_library(${PROJECT_NAME}_seeable STATIC tools/seeable_area.cpp)
+target_link_libraries(${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
+add_executable(seeable_area tools/seeable_area_main.cpp)
+target_link_libraries(seeable_area ${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
+
 install(TARGETS ${PROJECT_NAME}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+install(TARGETS seeable_area RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -43,4 +51,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()
+  catkin_add_gtest(${PROJECT_NAME}_test_seeable_area test/test_seeable_area.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_seeable_area ${PROJECT_NAME}_seeable ${PROJECT_NAME})
+  target_include_directories(${PROJECT_NAME}_test_seeable_area PRIVATE tools)
 endif()

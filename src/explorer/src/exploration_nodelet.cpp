@@ -72,7 +72,10 @@ private:
     if (!loadParams(pnh))
       return;
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_);
-    move_base_ = std::make_unique<MoveBaseClient>(nh, "move_base", false);
+    // The move_base client is made in the first timer callback, not here: its constructor waits
+    // for a valid ROS time, and with use_sim_time that is the simulator's /clock. The manager loads
+    // nodelets one at a time, so waiting here when the simulator is loaded after us would keep it
+    // from ever loading (a start-up deadlock seen in about one launch in five).
 
     status_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("status", 10);
     done_pub_ = pnh.advertise<explorer_msgs::ExplorationStatus>("done", 1, true);
@@ -251,7 +254,8 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     loop_->stop();
-    move_base_->cancelAllGoals();
+    if (move_base_)
+      move_base_->cancelAllGoals();
     res.success = true;
     res.message = "stopped";
     return true;
@@ -261,7 +265,8 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     loop_->pause();
-    move_base_->cancelAllGoals();
+    if (move_base_)
+      move_base_->cancelAllGoals();
     goal_active_ = false;
     res.success = loop_->state() == LoopState::kPaused;
     res.message = res.success ? "paused" : std::string("cannot pause in state ") + toString(loop_->state());
@@ -347,6 +352,8 @@ private:
     }
     else
       NODELET_WARN_THROTTLE(5.0, "explorer: %s", error.c_str());
+    if (!move_base_)
+      move_base_ = std::make_unique<MoveBaseClient>(getNodeHandle(), "move_base", false);
     if (!move_base_->isServerConnected())
     {
       NODELET_WARN_THROTTLE(10.0, "explorer: waiting for the move_base action server (the planner)");
@@ -488,7 +495,7 @@ private:
   void complete()
   {
     finished_ = true;
-    if (goal_active_)
+    if (goal_active_ && move_base_)
       move_base_->cancelAllGoals();
     goal_active_ = false;
     writeResults();

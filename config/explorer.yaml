@@ -3,6 +3,8 @@ rate: 2.0                     # [Hz] loop steps
 autostart: true               # start when the map and tf arrive (else call ~start)
 return_to_start: false        # drive back to the start pose when exploration is complete
 recovery: true                # after a blocked goal, a short escape move away from the obstacle first
+checkpoint_period: 30.0       # [s] map + report written every period while exploring (outcome
+                              # running), and on shutdown (outcome stopped); 0: only at the end
 
 blacklist_radius: 0.6         # [m] around a goal that failed
 blacklist_duration: 180.0     # [s]; 0 = for ever

@@ -62,6 +62,14 @@ public:
     timer_.stop();
     status_timer_.stop();
     recovery_timer_.stop();
+    checkpoint_timer_.stop();
+    // Ctrl-C, SIGTERM or an unload before the exploration ended: what the robot mapped is kept.
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (loop_ && started_at_ >= 0.0 && !finished_)
+    {
+      NODELET_WARN("explorer: shutting down before the exploration ended: writing the results as 'stopped'");
+      writeResults("stopped");
+    }
   }
 
 private:
@@ -100,6 +108,8 @@ private:
     timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExplorationNodelet::onTimer, this);
     recovery_timer_ = nh.createTimer(ros::Duration(0.1), &ExplorationNodelet::onRecoveryTimer, this, false, false);
     status_timer_ = nh.createTimer(ros::Duration(1.0), &ExplorationNodelet::onStatusTimer, this);
+    if (checkpoint_period_ > 0.0)
+      checkpoint_timer_ = nh.createTimer(ros::Duration(checkpoint_period_), &ExplorationNodelet::onCheckpoint, this);
     NODELET_INFO("explorer: ready (results_dir '%s', max_time %.0f s, %s)", results_dir_.c_str(),
                  loop_params_.max_time, autostart_ ? "starting when the map and tf arrive" : "waiting for ~start");
   }
@@ -131,6 +141,12 @@ private:
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
     pnh.param("robot_radius", robot_radius_, 0.177);
     pnh.param("recovery", recovery_enabled_, true);
+    pnh.param("checkpoint_period", checkpoint_period_, 30.0);
+    if (!(checkpoint_period_ >= 0.0))
+    {
+      NODELET_ERROR("explorer: refusing parameters: checkpoint_period %g must be >= 0 (0: off)", checkpoint_period_);
+      return false;
+    }
     std::vector<double> flat;
     if (pnh.getParam("boundary", flat))
     {
@@ -505,7 +521,17 @@ private:
                  s.distance_travelled, s.elapsed_time);
   }
 
-  void writeResults()
+  /// While exploring: the map and the report so far (outcome "running"), each file written through
+  /// a temporary file and a rename, so a crash or a SIGKILL loses at most one period.
+  void onCheckpoint(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (started_at_ >= 0.0 && !finished_)
+      writeResults("running");
+  }
+
+  /// `outcome` overrides the loop's (a checkpoint, a shutdown).
+  void writeResults(const std::string& outcome = std::string())
   {
     if (results_dir_.empty())
       return;
@@ -520,7 +546,7 @@ private:
     if (have_map_)
       report_.addCoverage(now() - started_at_, coverage_.known_free_m2, coverage_.known_m2);
     ExplorationReport::Summary s;
-    s.outcome = toString(loop_->outcome());
+    s.outcome = outcome.empty() ? toString(loop_->outcome()) : outcome;
     s.sim_time_s = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
     s.collisions = collisions_;
     s.goals = loop_->goalsSent();
@@ -530,6 +556,8 @@ private:
         !report_.writePathCsv(results_dir_ + "/path.csv", error) ||
         !report_.writeSummaryYaml(results_dir_ + "/summary.yaml", s, error))
       NODELET_ERROR("explorer: %s", error.c_str());
+    else if (outcome == "running")
+      NODELET_DEBUG("explorer: checkpoint written to %s", results_dir_.c_str());
     else
       NODELET_INFO("explorer: results written to %s", results_dir_.c_str());
   }
@@ -719,7 +747,8 @@ private:
   ros::Subscriber map_sub_, frontier_sub_, stats_sub_, result_sub_, contacts_sub_, clicked_sub_;
   ros::ServiceClient blacklist_client_;
   std::vector<ros::ServiceServer> services_;
-  ros::Timer timer_, status_timer_, recovery_timer_;
+  ros::Timer timer_, status_timer_, recovery_timer_, checkpoint_timer_;
+  double checkpoint_period_{30.0};  ///< [s] of sim time between checkpoints; 0: none
   ros::Publisher escape_pub_;
   ros::Subscriber controller_sub_;
   ros::Time escape_stamp_;  ///< stamp of the escape path being driven

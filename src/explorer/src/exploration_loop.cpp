@@ -164,9 +164,12 @@ void ExplorationLoop::finish(LoopState s, Outcome o, LoopCommand& cmd)
   cmd.finished = true;
 }
 
-bool ExplorationLoop::frontierStillThere(const std::vector<FrontierGoal>& frontiers) const
+bool ExplorationLoop::frontierStillThere(const LoopInputs& in) const
 {
-  for (const auto& f : frontiers)
+  for (const auto& v : in.all_frontiers)
+    if (distance(v, *goal_) <= params_.frontier_match_radius)
+      return true;
+  for (const auto& f : *in.frontiers)
     if (distance(f.viewpoint, *goal_) <= params_.frontier_match_radius)
       return true;
   return false;
@@ -415,7 +418,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
   if (in.frontiers)
   {
     const auto& fs = *in.frontiers;
-    if (!frontierStillThere(fs))
+    if (!frontierStillThere(in))
     {
       // The frontier was explored (or moved): a new goal, no blame.
       consecutive_failures_ = 0;

@@ -194,14 +194,16 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<FrontierGoal> goals;
     blacklisted_frontiers_ = 0;
+    all_frontiers_.clear();
     for (const auto& f : msg->frontiers)
     {
+      const explorer_core::Pose2D vp = explorer_ros::fromRos(f.viewpoint);
+      if (!explorer_core::isFinite(vp) || !insidePolygon(boundary_, vp.x, vp.y))
+        continue;
+      all_frontiers_.push_back(vp);
       if (f.reachable && f.blacklisted)
         ++blacklisted_frontiers_;
       if (!f.reachable || f.blacklisted)
-        continue;
-      const explorer_core::Pose2D vp = explorer_ros::fromRos(f.viewpoint);
-      if (!explorer_core::isFinite(vp) || !insidePolygon(boundary_, vp.x, vp.y))
         continue;
       goals.push_back(FrontierGoal{vp, f.cost});
     }
@@ -383,6 +385,7 @@ private:
     }
     in.frontiers = frontiers_;
     in.blacklisted_frontiers = blacklisted_frontiers_;
+    in.all_frontiers = all_frontiers_;
     in.goal_status = goalStatus(in.now);
     in.known_area = coverage_.known_m2;
 
@@ -723,6 +726,7 @@ private:
   std::optional<std::vector<FrontierGoal>> frontiers_;
   unsigned frontiers_count_{0};
   std::size_t blacklisted_frontiers_{0};
+  std::vector<explorer_core::Pose2D> all_frontiers_;  ///< every viewpoint of the last FrontierArray
   std::vector<Point2> boundary_;
   unsigned plans_{0};
   unsigned collisions_{0};

@@ -313,6 +313,27 @@ TEST(ExplorationLoop, NeverResendsTheCurrentGoalWhenTheBestRankedFrontierIsExhau
   EXPECT_EQ(loop.lastFailure(), Outcome::kNoProgress);
 }
 
+TEST(ExplorationLoop, AFrontierUnreachableForAMomentIsNotAVanishedOne)
+{
+  // In a doorway the frontier node may call the goal's frontier unreachable for one map (the
+  // dilated jambs touch), then reachable again: the goal is kept, not swapped back and forth.
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA, kB}));
+  ASSERT_DOUBLE_EQ(loop.goal()->x, 3.0);
+  LoopInputs in = ready(1.0, {kB}, GoalStatus::kActive, Pose2D{1, 0, 0});
+  in.all_frontiers = {kA.viewpoint, kB.viewpoint};
+  auto cmd = loop.step(in);
+  EXPECT_FALSE(cmd.send_goal);
+  EXPECT_FALSE(cmd.cancel_goal);
+  EXPECT_DOUBLE_EQ(loop.goal()->x, 3.0);
+  // Gone from the whole message: explored, a new goal.
+  in = ready(2.0, {kB}, GoalStatus::kActive, Pose2D{1.5, 0, 0});
+  in.all_frontiers = {kB.viewpoint};
+  cmd = loop.step(in);
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+}
+
 TEST(ExplorationLoop, DoesNotShuttleBetweenTwoFrontiers)
 {
   LoopParams p;

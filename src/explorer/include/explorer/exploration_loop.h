@@ -114,6 +114,11 @@ struct LoopInputs
   /// Reachable frontiers left out of `frontiers` because they are blacklisted (by the frontier
   /// node): when nothing else is left, the exploration ends as all_blacklisted, not complete.
   std::size_t blacklisted_frontiers{0};
+  /// Viewpoints of every frontier of the same message, reachable or not, blacklisted or not: the
+  /// goal's frontier still exists while one lies near it, even when the frontier node calls it
+  /// unreachable for a moment (a door closing and opening again as the map is refined). Empty: the
+  /// ranked frontiers are used.
+  std::vector<explorer_core::Pose2D> all_frontiers;
   GoalStatus goal_status{GoalStatus::kNone};
   /// [m^2] known area of the map (free + occupied); < 0: not measured (no area-based progress).
   double known_area{-1.0};
@@ -186,7 +191,7 @@ private:
   LoopCommand selectGoal(const LoopInputs& in, LoopCommand cmd);
   /// Blacklists the goal; then selects the next one, unless `select` is false.
   LoopCommand failGoal(const LoopInputs& in, Outcome why, LoopCommand cmd = LoopCommand(), bool select = true);
-  bool frontierStillThere(const std::vector<FrontierGoal>& frontiers) const;
+  bool frontierStillThere(const LoopInputs& in) const;
   bool exhausted(const explorer_core::Pose2D& viewpoint) const;
   bool blacklisted(const explorer_core::Pose2D& viewpoint, double now) const;
   /// The best frontier the loop itself would take (not exhausted, not blacklisted), or null.

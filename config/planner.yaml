@@ -2,6 +2,7 @@
 # robot_radius comes from the robot profile (turtlebot2_kobuki.yaml), loaded into the same namespace.
 turning_radius: 0.2          # [m] Dubins minimum turning radius (paper: 0.2 passes sharp turns, 0.4 fails)
 safety_margin: 0.10          # [m] clearance beyond robot_radius (room for pure pursuit cutting corners)
+narrow_safety_margin: 0.04   # [m] kept when no path keeps safety_margin (0.5 m doors for the 0.354 m Kobuki)
 free_max: 25                 # occupancy <= free_max is free (SLAM maps publish probabilities)
 occupied_min: 65             # occupancy >= occupied_min is an obstacle
 unknown_policy: free         # free | forbidden | near_start

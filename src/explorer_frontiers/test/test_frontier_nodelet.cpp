@@ -122,9 +122,9 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   EXPECT_GE(left, 1u);
   EXPECT_GE(right, 1u);
   EXPECT_LT(fa->frontiers[0].centroid.x, 3.0);
-  // Row 53, x 6..53 and 66..113: 5 cells clear of each wall (config/frontiers.yaml: robot_radius
-  // 0.177 + inflation_margin 0.10 = 0.277 m = 5.5 cells).
-  EXPECT_EQ(fa->frontier_cells, 96u);
+  // Row 53, x 5..54 and 65..114: 4 cells clear of each wall (config/frontiers.yaml: robot_radius
+  // 0.177 + inflation_margin 0.04 = 0.217 m = 4.3 cells).
+  EXPECT_EQ(fa->frontier_cells, 100u);
 
   ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
   ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
@@ -198,11 +198,11 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   {
     ros::WallDuration(0.1).sleep();
     std::lock_guard<std::mutex> lock(mutex_);
-    if (last_ && last_->frontier_cells != 96u)
+    if (last_ && last_->frontier_cells != 100u)
       after = last_;
   }
   ASSERT_TRUE(after) << "no FrontierArray for the changed map";
-  EXPECT_EQ(after->frontier_cells, 108u);  // x 6..113
+  EXPECT_EQ(after->frontier_cells, 110u);  // x 5..114
   ASSERT_FALSE(after->frontiers.empty());
   for (const auto& f : after->frontiers)
     EXPECT_TRUE(f.reachable) << "frontier at x " << f.centroid.x;

@@ -806,6 +806,26 @@ std::vector<Pose2D> interpolatePath(const std::vector<Pose2D>& w, double r, doub
 
 PlanResult DubinsPlanner::plan(const PlanRequest& req) const
 {
+  PlanResult first = planWith(req, params_);
+  first.safety_margin = params_.safety_margin;
+  // Only a passage too narrow for the full margin gets the second try: a goal or a start too close
+  // to an obstacle keeps its typed refusal (goal_search_radius and start_escape_radius handle those).
+  if (first.status != PlanStatus::kNoSolution || !(params_.narrow_safety_margin < params_.safety_margin))
+    return first;
+  PlannerParams narrow = params_;
+  narrow.safety_margin = params_.narrow_safety_margin;
+  PlanResult second = planWith(req, narrow);
+  if (second.status != PlanStatus::kSuccess)
+    return first;  // the full-margin failure says more (and its partial path keeps the margin)
+  second.safety_margin = narrow.safety_margin;
+  second.message = "narrow passage: the path keeps " + std::to_string(narrow.safety_margin) +
+                   " m beyond the robot radius (" + first.message + ")";
+  second.stats.planning_time += first.stats.planning_time;
+  return second;
+}
+
+PlanResult DubinsPlanner::planWith(const PlanRequest& req, const PlannerParams& P) const
+{
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const double cpu0 = req.cpu_time ? threadCpuSeconds() : 0.0;
@@ -813,7 +833,6 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     return req.cpu_time ? threadCpuSeconds() - cpu0 : std::chrono::duration<double>(Clock::now() - t0).count();
   };
   PlanResult result;
-  const PlannerParams& P = params_;
 
   const double budget = req.time_budget > 0.0 ? req.time_budget : P.time_budget;
   const int max_iter = req.max_iterations > 0 ? req.max_iterations : P.max_iterations;
@@ -1140,12 +1159,16 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   return result;
 }
 
-int DubinsPlanner::firstBlockedIndex(const std::vector<Pose2D>& path, const Pose2D& robot, std::size_t from_index) const
+int DubinsPlanner::firstBlockedIndex(const std::vector<Pose2D>& path, const Pose2D& robot, std::size_t from_index,
+                                     double safety_margin) const
 {
   const auto map = this->map();
   if (!map)
     return -1;
-  const ValidityRule rule(*map, params_, robot);
+  PlannerParams p = params_;
+  if (safety_margin >= 0.0)
+    p.safety_margin = safety_margin;
+  const ValidityRule rule(*map, p, robot);
   return blockedIndex(rule, path, from_index);
 }
 

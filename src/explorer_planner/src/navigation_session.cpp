@@ -103,6 +103,7 @@ NavActions NavigationSession::planDone(uint64_t job, const PlanResult& result)
     // A map that blocked the old path while this one was planned is checked against the new path
     // when the next map arrives; the new path was planned on a snapshot at least as recent.
     replan_after_job_ = false;
+    path_margin_ = result.safety_margin;
     return publish(a, result.path);
   }
   const NavCode code = navCodeOf(result.status);

@@ -67,6 +67,8 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "robot_radius", robot_radius, "must be > 0");
   if (!nonNegative(safety_margin))
     return refuse(why, "safety_margin", safety_margin, "must be >= 0");
+  if (!nonNegative(narrow_safety_margin))
+    return refuse(why, "narrow_safety_margin", narrow_safety_margin, "must be >= 0");
   if (free_max < 0 || free_max > 100)
     return refuse(why, "free_max", free_max, "must be in [0, 100]");
   if (occupied_min <= free_max || occupied_min > 100)

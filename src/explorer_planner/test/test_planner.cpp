@@ -1,6 +1,8 @@
 // Tests of DubinsPlanner on small synthetic maps. Statistical assertions over seeded runs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -626,6 +628,56 @@ TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
   std::string why;
   EXPECT_FALSE(p.validate(&why));
   EXPECT_NE(why.find("improve_iterations"), std::string::npos) << why;
+}
+
+TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
+{
+  // A wall across the room with one door 0.5 m wide: 0.354 m of robot fits, but not with the
+  // full 0.10 m margin on both sides (the door's centre is 0.275 m from the jambs' cell centres).
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 2.75);
+  fillRect(grid, 3.9, 3.25, 4.1, 6.0);
+  PlanRequest req;
+  req.start = {2.0, 3.0, 0.0};
+  req.goal = {6.0, 3.0, 0.0};
+  req.use_goal_heading = false;
+  unsigned narrow_ok = 0;
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.max_iterations = 5000;  // as the exploration stack runs it (stack.launch)
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    const PlanResult r = planner.plan(req);
+    if (r.status != PlanStatus::kSuccess)
+    {
+      std::printf("seed %d: %s: %s\n", seed, toString(r.status), r.message.c_str());
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(r.safety_margin, planner.params().narrow_safety_margin) << "seed " << seed;
+    EXPECT_NE(r.message.find("narrow"), std::string::npos) << r.message;
+    // Valid with the margin it was planned with; "blocked" with the full one (the door).
+    EXPECT_EQ(planner.firstBlockedIndex(r.path, r.path.front(), 0, r.safety_margin), -1) << "seed " << seed;
+    EXPECT_GE(planner.firstBlockedIndex(r.path, r.path.front()), 0) << "seed " << seed;
+    narrow_ok += r.status == PlanStatus::kSuccess;
+  }
+  // Sampling through a door with 6 cm to spare: statistically (a failed goal is retried with
+  // another seed by the exploration loop).
+  EXPECT_GE(narrow_ok, 4u);
+
+  // Without the second try the door is closed.
+  PlannerParams strict = testParams(1);
+  strict.narrow_safety_margin = strict.safety_margin;
+  DubinsPlanner planner(strict);
+  planner.setMap(grid);
+  EXPECT_EQ(planner.plan(req).status, PlanStatus::kNoSolution);
+  // And a wide passage keeps the full margin.
+  DubinsPlanner wide(testParams(1));
+  wide.setMap(wallRoom());
+  const PlanResult r = wide.plan(aroundTheWall());
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_DOUBLE_EQ(r.safety_margin, wide.params().safety_margin);
 }
 
 int main(int argc, char** argv)

@@ -30,7 +30,7 @@ struct FrontierParams
 
   // Detection.
   double robot_radius{0.177};      ///< [m] disc robot
-  double inflation_margin{0.05};   ///< [m] added to robot_radius for the dilated obstacles
+  double inflation_margin{0.04};   ///< [m] added to robot_radius for the dilated obstacles
   int neighbourhood{8};            ///< 4 or 8: which unknown neighbours make a free cell a frontier cell
 
   // Clustering (8-connected components of frontier cells).

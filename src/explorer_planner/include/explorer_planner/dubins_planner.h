@@ -83,6 +83,9 @@ struct PlanResult
   /// The goal was invalid and was moved to the nearest valid position within goal_search_radius
   /// (message says from where to where); the path ends there.
   bool goal_moved{false};
+  /// [m] the clearance beyond robot_radius the path keeps: params.safety_margin, or
+  /// params.narrow_safety_margin when only the second try found it.
+  double safety_margin{0.0};
   /// Dubins waypoints after post-processing (consecutive ones joined by the shortest forward Dubins curve).
   std::vector<explorer_core::Pose2D> waypoints;
   /// RRT* tree edges (parent, child) for display.
@@ -123,17 +126,22 @@ public:
   std::shared_ptr<const MapSnapshot> map() const;
   const PlannerParams& params() const { return params_; }
 
+  /// Plans keeping safety_margin; when no path does (NO_SOLUTION), once more keeping
+  /// narrow_safety_margin (a door 0.5 m wide for a 0.354 m robot).
   PlanResult plan(const PlanRequest& request) const;
 
   /**
    * Index of the first pose of `path` at or after `from_index` that is invalid on the current map
    * (poses at most half a cell apart are tested between consecutive poses), or -1 when none is;
-   * the start escape zone is centred on `robot`. -1 without a map.
+   * the start escape zone is centred on `robot`. -1 without a map. `safety_margin` >= 0: the
+   * margin the path was planned with (PlanResult::safety_margin), else params.safety_margin.
    */
   int firstBlockedIndex(const std::vector<explorer_core::Pose2D>& path, const explorer_core::Pose2D& robot,
-                        std::size_t from_index = 0) const;
+                        std::size_t from_index = 0, double safety_margin = -1.0) const;
 
 private:
+  PlanResult planWith(const PlanRequest& request, const PlannerParams& params) const;
+
   PlannerParams params_;
   explorer_core::OccupancyThresholds thresholds_;
   std::shared_ptr<const MapSnapshot> map_;

@@ -95,6 +95,10 @@ public:
   const explorer_core::Pose2D& goal() const { return goal_; }
   const std::vector<explorer_core::Pose2D>& path() const { return path_; }
   uint64_t pathId() const { return path_id_; }
+  /// [m] the safety margin the current path was planned with (PlanResult::safety_margin): the
+  /// map is checked against the path with that margin, or a path through a narrow door would be
+  /// "blocked" by the very map it was planned on.
+  double pathMargin() const { return path_margin_; }
   int replanFailures() const { return replan_failures_; }
 
 private:
@@ -108,6 +112,7 @@ private:
   explorer_core::Pose2D goal_;
   std::vector<explorer_core::Pose2D> path_;  ///< the path the controller was last given (for this goal)
   uint64_t path_id_{0};
+  double path_margin_{-1.0};
   uint64_t next_job_{1};
   uint64_t job_{0};             ///< the job whose result is awaited
   bool job_in_flight_{false};

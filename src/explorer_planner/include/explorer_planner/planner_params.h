@@ -24,6 +24,11 @@ struct PlannerParams
   double turning_radius{0.2};      ///< Dubins minimum turning radius [m] (paper: 0.2 and 0.4)
   double robot_radius{0.177};      ///< disc footprint [m] (robot profile key)
   double safety_margin{0.10};      ///< extra clearance beyond robot_radius [m] (room for the controller)
+  /// [m] when no path keeps safety_margin (NO_SOLUTION: a door 0.5 m wide for a 0.354 m robot),
+  /// the query is tried again keeping only this much; the path then says so
+  /// (PlanResult::safety_margin).
+  /// >= safety_margin: no second try.
+  double narrow_safety_margin{0.04};
   int free_max{25};                ///< occupancy values in [0, free_max] are free
   int occupied_min{65};            ///< values >= occupied_min are obstacles
   std::string unknown_policy{"free"};  ///< free | forbidden | near_start
@@ -81,6 +86,7 @@ void readParams(PlannerParams& p, Get&& get)
   get("turning_radius", p.turning_radius);
   get("robot_radius", p.robot_radius);
   get("safety_margin", p.safety_margin);
+  get("narrow_safety_margin", p.narrow_safety_margin);
   get("free_max", p.free_max);
   get("occupied_min", p.occupied_min);
   get("unknown_policy", p.unknown_policy);

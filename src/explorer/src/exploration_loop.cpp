@@ -104,6 +104,8 @@ bool LoopParams::validate(std::string* why) const
     s << "switch_back_block " << switch_back_block << " must be >= 0";
   else if (!(reached_radius > 0.0))
     s << "reached_radius " << reached_radius << " must be > 0";
+  else if (!(min_frontier_gain >= 0.0))
+    s << "min_frontier_gain " << min_frontier_gain << " must be >= 0 (0: off)";
   if (why)
     *why = s.str();
   return s.str().empty();
@@ -194,7 +196,7 @@ bool ExplorationLoop::blacklisted(const explorer_core::Pose2D& viewpoint, double
 const FrontierGoal* ExplorationLoop::bestEligible(const std::vector<FrontierGoal>& frontiers, double now) const
 {
   for (const auto& f : frontiers)  // ranked best first
-    if (!exhausted(f.viewpoint) && !blacklisted(f.viewpoint, now))
+    if (!unproductive(f) && !exhausted(f.viewpoint) && !blacklisted(f.viewpoint, now))
       return &f;
   return nullptr;
 }
@@ -221,10 +223,13 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   if (!in.frontiers)
     return cmd;  // wait for the first frontiers
   exhausted_frontiers_ = 0;
+  unproductive_frontiers_ = 0;
   std::size_t excluded_here = 0;
   for (const auto& f : *in.frontiers)
   {
-    if (exhausted(f.viewpoint))
+    if (unproductive(f))
+      ++unproductive_frontiers_;  // nothing (much) to see from there: not a reason to go on
+    else if (exhausted(f.viewpoint))
       ++exhausted_frontiers_;  // seen from there already: neither a goal nor a reason not to complete
     else if (blacklisted(f.viewpoint, in.now))
       ++excluded_here;

@@ -133,6 +133,7 @@ private:
     pnh.param("max_stalls", p.max_stalls, p.max_stalls);
     pnh.param("switch_back_block", p.switch_back_block, p.switch_back_block);
     pnh.param("reached_radius", p.reached_radius, p.reached_radius);
+    pnh.param("min_frontier_gain", p.min_frontier_gain, p.min_frontier_gain);
     pnh.param("rate", rate_, 2.0);
     pnh.param("autostart", autostart_, true);
     pnh.param("return_to_start", return_to_start_, false);
@@ -201,11 +202,16 @@ private:
       if (!explorer_core::isFinite(vp) || !insidePolygon(boundary_, vp.x, vp.y))
         continue;
       all_frontiers_.push_back(vp);
-      if (f.reachable && f.blacklisted)
+      // The gain is counted in cells of the map the frontier node saw; ours has the same resolution.
+      const double gain_area =
+          have_map_ ? f.information_gain * map_.geometry.resolution * map_.geometry.resolution : -1.0;
+      const bool worth_it = !(loop_params_.min_frontier_gain > 0.0 && gain_area >= 0.0 &&
+                              gain_area < loop_params_.min_frontier_gain);
+      if (f.reachable && f.blacklisted && worth_it)
         ++blacklisted_frontiers_;
       if (!f.reachable || f.blacklisted)
         continue;
-      goals.push_back(FrontierGoal{vp, f.cost});
+      goals.push_back(FrontierGoal{vp, f.cost, gain_area});
     }
     frontiers_ = std::move(goals);
     frontiers_count_ = static_cast<unsigned>(frontiers_->size());

@@ -334,6 +334,25 @@ TEST(ExplorationLoop, AFrontierUnreachableForAMomentIsNotAVanishedOne)
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
 }
 
+TEST(ExplorationLoop, FrontiersWithNothingToSeeAreNoGoalsAndDoNotKeepItFromCompleting)
+{
+  ExplorationLoop loop{LoopParams{}};
+  const FrontierGoal sliver{Pose2D{1, 0, 0}, 1.0, 0.2};   // 0.2 m2 to see: below 0.5
+  const FrontierGoal room{Pose2D{0, 5, 0}, 5.0, 12.0};
+  auto cmd = loop.step(ready(0.0, {sliver, room}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0) << "went to the sliver first";
+  EXPECT_EQ(loop.unproductiveFrontiers(), 1u);
+  cmd = loop.step(ready(9.0, {sliver}, GoalStatus::kSucceeded, Pose2D{0, 5, 0}));
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.outcome(), Outcome::kComplete);
+  // A gain that is not known counts as worth a visit.
+  ExplorationLoop other{LoopParams{}};
+  const FrontierGoal unknown_gain{Pose2D{1, 0, 0}, 1.0};
+  cmd = other.step(ready(0.0, {unknown_gain}));
+  ASSERT_TRUE(cmd.send_goal);
+}
+
 TEST(ExplorationLoop, DoesNotShuttleBetweenTwoFrontiers)
 {
   LoopParams p;

@@ -49,6 +49,9 @@ struct FrontierGoal
 {
   explorer_core::Pose2D viewpoint;  ///< map frame
   double cost{0.0};
+  /// [m^2] unknown area the sensor would see from the viewpoint (the frontier node's ray-cast
+  /// information gain); < 0: not known (always worth a visit).
+  double gain_area{-1.0};
 };
 
 /// What the navigation (planner + controller) says about the current goal.
@@ -99,6 +102,10 @@ struct LoopParams
   /// exploration ends as all_blacklisted. A goal that failed once (a sensor hiccup, an unlucky
   /// plan) does not end an exploration with half the building unknown.
   int blacklist_retries{2};
+  /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
+  /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
+  /// "Complete" means no frontier is left from which the robot could still see more. 0: off.
+  double min_frontier_gain{0.5};
 
   bool validate(std::string* why) const;
 };
@@ -167,6 +174,8 @@ public:
   unsigned stalls() const { return stalls_; }
   /// Frontiers left out of the last selection because their viewpoint was already reached.
   std::size_t exhaustedFrontiers() const { return exhausted_frontiers_; }
+  /// Frontiers left out of the last selection because they would show less than min_frontier_gain.
+  std::size_t unproductiveFrontiers() const { return unproductive_frontiers_; }
   /// Blacklist entries the loop made that have not expired at `now`.
   std::size_t activeBlacklist(double now) const;
 
@@ -194,6 +203,10 @@ private:
   bool frontierStillThere(const LoopInputs& in) const;
   bool exhausted(const explorer_core::Pose2D& viewpoint) const;
   bool blacklisted(const explorer_core::Pose2D& viewpoint, double now) const;
+  bool unproductive(const FrontierGoal& f) const
+  {
+    return params_.min_frontier_gain > 0.0 && f.gain_area >= 0.0 && f.gain_area < params_.min_frontier_gain;
+  }
   /// The best frontier the loop itself would take (not exhausted, not blacklisted), or null.
   const FrontierGoal* bestEligible(const std::vector<FrontierGoal>& frontiers, double now) const;
   /// Progress towards the goal or in known area since the last step; updates the records.
@@ -226,6 +239,7 @@ private:
   std::vector<Blacklisted> blacklist_;
   std::vector<explorer_core::Pose2D> reached_;  ///< goals reached (succeeded)
   std::size_t exhausted_frontiers_{0};
+  std::size_t unproductive_frontiers_{0};
   int blacklist_clears_{0};
   double retry_wait_until_{-1.0};  ///< after a clear: fresh frontiers are awaited until then
 };

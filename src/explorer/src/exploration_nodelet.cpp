@@ -2,15 +2,15 @@
 #include <actionlib/client/simple_action_client.h>
 #include <explorer_msgs/BlacklistGoal.h>
 #include <explorer_msgs/ContactEvent.h>
+#include <explorer_msgs/ControllerStatus.h>
 #include <explorer_msgs/ExplorationStatus.h>
 #include <explorer_msgs/FrontierArray.h>
 #include <explorer_msgs/NavigationResult.h>
 #include <explorer_msgs/PlannerStats.h>
 #include <geometry_msgs/PointStamped.h>
-#include <explorer_msgs/ControllerStatus.h>
-#include <nav_msgs/Path.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>

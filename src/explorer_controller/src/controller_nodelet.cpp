@@ -156,10 +156,8 @@ private:
       std::string error;
       if (!explorer_ros::lookupPose2D(*tf_, global_frame_, frame, ros::Time(0), t, error))
         return refusePath("path in frame '" + frame + "' refused: " + error);
-      const double c = std::cos(t.yaw), s = std::sin(t.yaw);
       for (auto& p : poses)
-        p = explorer_core::Pose2D{t.x + c * p.x - s * p.y, t.y + s * p.x + c * p.y,
-                                  explorer_core::normalizeAngle(p.yaw + t.yaw)};
+        p = explorer_core::compose(t, p);
     }
     pending_path_ = std::make_unique<std::vector<explorer_core::Pose2D>>(std::move(poses));
   }

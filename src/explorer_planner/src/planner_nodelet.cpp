@@ -473,9 +473,7 @@ private:
       if (!explorer_ros::lookupPose2D(*tf_, node_.map_frame, msg.header.frame_id, ros::Time(0), frame, error,
                                       ros::Duration(node_.tf_timeout)))
         return false;
-      const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
-      p = explorer_core::Pose2D{frame.x + c * p.x - s * p.y, frame.y + s * p.x + c * p.y,
-                                explorer_core::normalizeAngle(frame.yaw + p.yaw)};
+      p = explorer_core::compose(frame, p);
     }
     out = p;
     return true;

@@ -26,6 +26,8 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-launch_files.xml")
   # A bag recorded from the simulator at test time, played through playback.launch.
   add_rostest(test/playback.test)
+  # Ctrl-C, SIGTERM and SIGKILL in the middle of an exploration: the map and the report are there.
+  add_rostest(test/shutdown.test)
   # RViz with rviz/explorer.rviz under Xvfb; the screenshot must show the map and the markers.
   add_rostest(test/rviz_screenshot.test)
 

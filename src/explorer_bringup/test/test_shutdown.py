@@ -1,0 +1,133 @@
+#!/usr/bin/python3
+"""rostest: nothing the robot mapped is lost when an exploration is stopped from outside.
+
+explore_sim.launch explores the apartment; once it has written a checkpoint (summary.yaml with
+outcome running, every checkpoint_period of sim time) the launch's process group gets SIGINT (as
+Ctrl-C), SIGTERM, or SIGKILL, at a seeded moment after that. After SIGINT and SIGTERM the results
+folder must hold map.pgm/map.yaml, summary.yaml with outcome stopped, coverage.csv and path.csv;
+after SIGKILL at least the last checkpoint. In every case the files parse and the map agrees with
+the world where it says free.
+"""
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_group import stop_group  # noqa: E402
+from test_playback import WORLD, load_pgm_world  # noqa: E402
+
+SEED = 13                # of the moments at which the signals are sent
+CHECKPOINT_TIMEOUT = 90.0  # [wall s] for the first checkpoint
+MIN_FREE_AGREEMENT = 0.97  # of the saved map's free cells, free in the world too
+
+
+def read_pgm(path):
+    """(width, height, pixels) of a binary PGM, as explorer_core::saveMap writes it."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    fields, pos = [], 0
+    while len(fields) < 4:
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        if data[pos:pos + 1] == b'#':
+            pos = data.index(b'\n', pos) + 1
+            continue
+        end = pos
+        while not data[end:end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    w, h = int(fields[1]), int(fields[2])
+    return w, h, data[pos + 1:pos + 1 + w * h]
+
+
+class Shutdown(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.rng = random.Random(SEED)
+        cls.world = load_pgm_world(WORLD)  # (free(x, y), resolution); a tuple, not a method
+        cls.dirs = []
+
+    @classmethod
+    def tearDownClass(cls):
+        for d in cls.dirs:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def explore_then(self, sig):
+        """Starts an exploration, waits for its first checkpoint and a seeded while more, sends `sig`
+        to the launch's process group; returns the results folder."""
+        results = tempfile.mkdtemp(prefix='explorer_shutdown_')
+        self.dirs.append(results)
+        launch = subprocess.Popen(
+            ['roslaunch', 'explorer_bringup', 'explore_sim.launch', 'world:=' + WORLD, 'x:=1.0', 'y:=3.0',
+             'speed:=6', 'max_time:=900', 'end_on_done:=false', 'results_dir:=' + results],
+            stdin=subprocess.DEVNULL, start_new_session=True)
+        try:
+            summary = os.path.join(results, 'summary.yaml')
+            deadline = time.time() + CHECKPOINT_TIMEOUT
+            while time.time() < deadline and not os.path.exists(summary) and launch.poll() is None:
+                time.sleep(0.2)
+            self.assertTrue(os.path.exists(summary), 'no checkpoint within %.0f s (roslaunch exit code %s)' %
+                            (CHECKPOINT_TIMEOUT, launch.poll()))
+            with open(summary) as f:
+                self.assertEqual(yaml.safe_load(f)['outcome'], 'running')
+            time.sleep(self.rng.uniform(0.5, 6.0))  # a random moment of the run
+            if sig == signal.SIGKILL:
+                os.killpg(launch.pid, signal.SIGKILL)
+                launch.wait()
+            else:
+                stop_group(launch, sig, 30)
+        finally:
+            stop_group(launch, signal.SIGKILL, 5)
+        return results
+
+    def check_files(self, results, outcome):
+        with open(os.path.join(results, 'summary.yaml')) as f:
+            summary = yaml.safe_load(f)
+        self.assertIn(summary['outcome'], outcome)
+        self.assertGreater(summary['known_m2'], 5.0)
+        for name in ('coverage.csv', 'path.csv'):
+            with open(os.path.join(results, name)) as f:
+                rows = [r for r in f.read().splitlines() if r.strip()]
+            self.assertGreater(len(rows), 2, name)
+            for r in rows[1:]:
+                [float(v) for v in r.split(',')]
+        with open(os.path.join(results, 'map.yaml')) as f:
+            meta = yaml.safe_load(f)
+        w, h, pixels = read_pgm(os.path.join(results, meta['image']))
+        self.assertEqual(len(pixels), w * h, 'map.pgm is truncated')
+        res, ox, oy = meta['resolution'], meta['origin'][0], meta['origin'][1]
+        free = agree = 0
+        for cy in range(h):
+            for cx in range(w):
+                if pixels[(h - 1 - cy) * w + cx] != 254:  # saveMap writes free cells as 254
+                    continue
+                free += 1
+                agree += self.world[0](ox + (cx + 0.5) * res, oy + (cy + 0.5) * res) is True
+        self.assertGreater(free, 100)
+        self.assertGreaterEqual(agree / float(free), MIN_FREE_AGREEMENT)
+
+    # Numbered: unittest runs them in name order, and the SIGKILL goes last (the nodes it kills stay
+    # registered with this test's master for a while, which a launch right after trips over).
+    def test_1_sigint(self):
+        self.check_files(self.explore_then(signal.SIGINT), ('stopped',))
+
+    def test_2_sigterm(self):
+        self.check_files(self.explore_then(signal.SIGTERM), ('stopped',))
+
+    def test_3_sigkill(self):
+        # Nothing runs after a SIGKILL: the last checkpoint is what is left, whole.
+        self.check_files(self.explore_then(signal.SIGKILL), ('running',))
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun('explorer_bringup', 'shutdown', Shutdown, sys.argv)

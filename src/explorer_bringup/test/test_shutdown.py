@@ -20,33 +20,16 @@ import unittest
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'explorer', 'scripts'))
+from plot_results import read_pgm  # noqa: E402
 from process_group import stop_group  # noqa: E402
 from test_playback import WORLD, load_pgm_world  # noqa: E402
 
 SEED = 13                # of the moments at which the signals are sent
 CHECKPOINT_TIMEOUT = 90.0  # [wall s] for the first checkpoint
 MIN_FREE_AGREEMENT = 0.97  # of the saved map's free cells, free in the world too
-
-
-def read_pgm(path):
-    """(width, height, pixels) of a binary PGM, as explorer_core::saveMap writes it."""
-    with open(path, 'rb') as f:
-        data = f.read()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b'#':
-            pos = data.index(b'\n', pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    w, h = int(fields[1]), int(fields[2])
-    return w, h, data[pos + 1:pos + 1 + w * h]
 
 
 class Shutdown(unittest.TestCase):
@@ -102,13 +85,13 @@ class Shutdown(unittest.TestCase):
                 [float(v) for v in r.split(',')]
         with open(os.path.join(results, 'map.yaml')) as f:
             meta = yaml.safe_load(f)
-        w, h, pixels = read_pgm(os.path.join(results, meta['image']))
-        self.assertEqual(len(pixels), w * h, 'map.pgm is truncated')
+        image = read_pgm(os.path.join(results, meta['image']))  # raises on a truncated file
+        h, w = image.shape
         res, ox, oy = meta['resolution'], meta['origin'][0], meta['origin'][1]
         free = agree = 0
         for cy in range(h):
             for cx in range(w):
-                if pixels[(h - 1 - cy) * w + cx] != 254:  # saveMap writes free cells as 254
+                if image[h - 1 - cy, cx] != 254:  # saveMap writes free cells as 254; row 0 is the top
                     continue
                 free += 1
                 agree += self.world[0](ox + (cx + 0.5) * res, oy + (cy + 0.5) * res) is True

@@ -3,6 +3,7 @@
 //
 //   seeable_area WORLD.yaml X Y [--radius 0.177] [--range 12] [--fov 360] [--step 0.25]
 //                [--map MAP.yaml] [--cache DIR] [--mask-out FILE.pgm]
+//                [--path PATH.csv [--beams 360] [--share 0.95]]
 //
 // Prints key=value lines: seeable_m2, reachable_m2 (free area under the reachable discs), poses,
 // mask_file (with --cache or --mask-out), cached (1: the mask came from the cache), seconds; with
@@ -10,10 +11,16 @@
 // (255 = seeable free cell, top row = largest y, like the world's image), cached as
 // DIR/seeable_<hash>.pgm with the hash over the world's YAML and image bytes, the start's component
 // (its smallest cell index), radius, range, fov and step: every start in one component shares it.
+// --path replays a lidar of --beams beams over --fov (the simulator's beam layout) and --range from
+// every pose of an exploration's path.csv against the world (perfect odometry in the simulator) and
+// prints path_seen_m2, path_coverage (share of the seeable cells seen), path_distance_m, and the
+// time and distance at which the seen share first reached --share: path_t_share_s,
+// path_distance_share_m (both "inf" when it never did).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/core.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -22,6 +29,7 @@
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 #include "explorer_core/map_io.h"
 #include "seeable_area.h"
@@ -34,7 +42,8 @@ int usage(const char* why)
 {
   std::fprintf(stderr,
                "seeable_area: %s\nusage: seeable_area WORLD.yaml X Y [--radius M] [--range M] [--fov DEG] "
-               "[--step M] [--map MAP.yaml] [--cache DIR] [--mask-out FILE.pgm]\n",
+               "[--step M] [--map MAP.yaml] [--cache DIR] [--mask-out FILE.pgm] [--path PATH.csv [--beams N] "
+               "[--share S]]\n",
                why);
   return 2;
 }
@@ -65,7 +74,8 @@ int main(int argc, char** argv)
   if (!parseDouble(argv[2], x) || !parseDouble(argv[3], y))
     return usage((std::string("start X Y not numbers: '") + argv[2] + "' '" + argv[3] + "'").c_str());
   sa::Params p;
-  std::string map_yaml, cache_dir, mask_out;
+  std::string map_yaml, cache_dir, mask_out, path_csv;
+  double beams = 360, share = 0.95;
   for (int i = 4; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -95,6 +105,12 @@ int main(int argc, char** argv)
       cache_dir = v;
     else if (a == "--mask-out")
       mask_out = v;
+    else if (a == "--path")
+      path_csv = v;
+    else if (a == "--beams")
+      num(beams, 1, 100000);
+    else if (a == "--share")
+      num(share, 0.0, 1.0);
     else
       return usage(("unknown option " + a).c_str());
   }
@@ -188,6 +204,25 @@ int main(int argc, char** argv)
     const sa::Coverage c = sa::coverage(world.grid, seeable, map.grid);
     std::printf("known_seeable_m2=%.3f\n", c.known * cell_m2);
     std::printf("coverage=%.4f\n", c.ratio());
+  }
+  if (!path_csv.empty())
+  {
+    std::vector<sa::PathPose> path;
+    if (!sa::readPathCsv(path_csv, path, error))
+    {
+      std::fprintf(stderr, "seeable_area: --path: %s\n", error.c_str());
+      return 1;
+    }
+    const sa::PathCoverage c = sa::pathCoverage(
+        world.grid, seeable, path, sa::lidarAngles(static_cast<int>(std::lround(beams)), p.fov_deg), p.range, share);
+    std::printf("path_poses=%zu\n", path.size());
+    std::printf("path_seen_m2=%.3f\n", c.seen * cell_m2);
+    std::printf("path_coverage=%.4f\n", c.ratio());
+    std::printf("path_distance_m=%.3f\n", c.distance);
+    if (c.t_share >= 0.0)
+      std::printf("path_t_share_s=%.2f\npath_distance_share_m=%.3f\n", c.t_share, c.distance_share);
+    else
+      std::printf("path_t_share_s=inf\npath_distance_share_m=inf\n");
   }
   std::printf("seconds=%.2f\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;

@@ -37,13 +37,18 @@ add_library(${PROJECT_NAME}_seeable STATIC tools/seeable_area.cpp)
 target_link_libraries(${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
 add_executable(seeable_area tools/seeable_area_main.cpp)
 target_link_libraries(seeable_area ${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
+# The oracle tour of scripts/bench explore (issue #11), on the seeable area's visibility and poses.
+add_library(${PROJECT_NAME}_oracle STATIC tools/oracle_tour.cpp)
+target_link_libraries(${PROJECT_NAME}_oracle ${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
+add_executable(oracle_tour tools/oracle_tour_main.cpp)
+target_link_libraries(oracle_tour ${PROJECT_NAME}_oracle ${PROJECT_NAME}_seeable ${PROJECT_NAME} ${OpenCV_LIBS})
 
 install(TARGETS ${PROJECT_NAME}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS seeable_area RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS seeable_area oracle_tour RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -54,4 +59,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_seeable_area test/test_seeable_area.cpp)
   target_link_libraries(${PROJECT_NAME}_test_seeable_area ${PROJECT_NAME}_seeable ${PROJECT_NAME})
   target_include_directories(${PROJECT_NAME}_test_seeable_area PRIVATE tools)
+  catkin_add_gtest(${PROJECT_NAME}_test_oracle_tour test/test_oracle_tour.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_oracle_tour ${PROJECT_NAME}_oracle ${PROJECT_NAME}_seeable ${PROJECT_NAME})
+  target_include_directories(${PROJECT_NAME}_test_oracle_tour PRIVATE tools)
 endif()

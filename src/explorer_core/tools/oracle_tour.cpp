@@ -1,6 +1,7 @@
 #include "oracle_tour.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -291,13 +292,15 @@ public:
     auto it = dist_.find(key);
     if (it != dist_.end())
       return it->second;
-    const std::vector<float> f = geodesicDistances(centres_, cells_[a]);
-    for (const int s : stops_)
-      dist_[std::minmax(a, s)] = f[g_.index(cells_[s])] * g_.resolution;
-    return dist_[key] = f[g_.index(cells_[b])] * g_.resolution;
+    fromSource(a, &b);
+    return dist_[key];
   }
-  /// Distances [cells] from a view's cell up to max_cells (beyond: +inf), for local moves.
-  std::vector<float> localField(int v, double max_cells) { return geodesicDistances(centres_, cells_[v], max_cells); }
+  /// Distances [m] from a view's cell to every candidate's (ids 0 .. candidates - 1), one field each.
+  const std::vector<float>& toCandidates(int v)
+  {
+    auto it = to_candidates_.find(v);
+    return it != to_candidates_.end() ? it->second : fromSource(v, nullptr);
+  }
 
   double length()
   {
@@ -335,8 +338,7 @@ public:
       if (!want_legs.count(it->first))
       {
         for (int k = 0; k < it->second; ++k)
-          for (const int s : legSamples(it->first.first, it->first.second))
-            removeView(s);
+          removeView(legView(it->first.first, it->first.second));
         it = in_legs_.erase(it);
       }
       else
@@ -351,48 +353,73 @@ public:
     for (const auto& [leg, n] : want_legs)
       for (int k = in_legs_[leg]; k < n; ++k)
       {
-        for (const int s : legSamples(leg.first, leg.second))
-          addView(s);
+        addView(legView(leg.first, leg.second));
         ++in_legs_[leg];
       }
     stops_ = stops;
   }
 
-  /// The views of cells every kSampleSpacing along the shortest grid path between two stops'
-  /// cells (explorer_core::shortestGridPath, cached): what the robot sees while it drives the leg.
-  const std::vector<int>& legSamples(int a, int b)
+  /// The view of a leg: what is seen from cells every kSampleSpacing along the shortest grid path
+  /// between two stops' cells (explorer_core::shortestGridPath), as one union, cached per leg:
+  /// what the robot sees while it drives the leg.
+  int legView(int a, int b)
   {
     const auto key = std::minmax(a, b);
     auto it = legs_.find(key);
     if (it != legs_.end())
       return it->second;
-    std::vector<int> samples;
     const std::vector<Cell> path = shortestGridPath(g_, passable_, cells_[key.first], cells_[key.second]);
+    if (scratch_.empty())
+      scratch_.assign(target_.size(), 0);
+    touched_.clear();
     for (std::size_t i = sample_every_; i + 1 < path.size(); i += sample_every_)
-      samples.push_back(viewAt(path[i]));
-    return legs_.emplace(key, std::move(samples)).first->second;
+    {
+      // Neighbouring legs share cells (a moved stop keeps most of its legs' path): sample views
+      // are kept, up to kMaxSampleViews of them (about 10 KB each).
+      const std::size_t idx = g_.index(path[i]);
+      auto s = samples_.find(idx);
+      if (s == samples_.end() && samples_.size() < kMaxSampleViews)
+        s = samples_.emplace(idx, scan(path[i])).first;
+      if (s == samples_.end())
+      {
+        accumulate(path[i]);
+        continue;
+      }
+      const View& v = s->second;
+      for (std::size_t w = 0; w < v.word.size(); ++w)
+      {
+        if (!scratch_[v.word[w]])
+          touched_.push_back(v.word[w]);
+        scratch_[v.word[w]] |= v.bits[w];
+      }
+    }
+    views_.push_back(extract());
+    return legs_.emplace(key, static_cast<int>(views_.size()) - 1).first->second;
   }
 
-  /// The id of the view from a cell, scanned on first use.
-  int viewAt(const Cell& c)
-  {
-    const std::size_t idx = g_.index(c);
-    auto it = view_of_cell_.find(idx);
-    if (it != view_of_cell_.end())
-      return it->second;
-    cells_.push_back(c);
-    views_.push_back(scan(c));
-    const int id = static_cast<int>(views_.size()) - 1;
-    view_of_cell_.emplace(idx, id);
-    return id;
-  }
-
+  /// The view from one cell (in a scratch of its own: a leg's union may be under way in the other).
   View scan(const Cell& c)
+  {
+    scratch_.swap(scan_scratch_);
+    touched_.swap(scan_touched_);
+    accumulate(c);
+    View v = extract();
+    scratch_.swap(scan_scratch_);
+    touched_.swap(scan_touched_);
+    return v;
+  }
+  long scans() const { return scans_; }
+
+  void registerCandidates(int n)
+  {
+    n_candidates_ = n;
+  }
+
+private:
+  void accumulate(const Cell& c)
   {
     if (scratch_.empty())
       scratch_.assign(target_.size(), 0);
-    View view;
-    touched_.clear();
     seeable::scanFree(g_, blocked_, g_.cellCenterX(c.x), g_.cellCenterY(c.y), 0.0, angles_, params_.range,
                       [&](int cx, int cy) {
                         const uint32_t wi = static_cast<uint32_t>(cy * words_ + (cx >> 6));
@@ -400,6 +427,13 @@ public:
                           touched_.push_back(wi);
                         scratch_[wi] |= uint64_t{ 1 } << (cx & 63);
                       });
+    ++scans_;
+  }
+  View extract()
+  {
+    if (scratch_.empty())
+      scratch_.assign(target_.size(), 0);
+    View view;
     std::sort(touched_.begin(), touched_.end());
     for (const uint32_t wi : touched_)
     {
@@ -411,16 +445,22 @@ public:
         view.bits.push_back(b);
       }
     }
+    touched_.clear();
     return view;
   }
-
-  void registerCandidates(int n)
+  /// One Dijkstra from v: distances to the candidates (kept) and to the stops and *also (cached).
+  const std::vector<float>& fromSource(int v, const int* also)
   {
-    for (int v = 0; v < n; ++v)
-      view_of_cell_.emplace(g_.index(cells_[v]), v);
+    const std::vector<float> f = geodesicDistances(centres_, cells_[v]);
+    for (const int s : stops_)
+      dist_[std::minmax(v, s)] = f[g_.index(cells_[s])] * g_.resolution;
+    if (also)
+      dist_[std::minmax(v, *also)] = f[g_.index(cells_[*also])] * g_.resolution;
+    std::vector<float> to(n_candidates_);
+    for (int u = 0; u < n_candidates_; ++u)
+      to[u] = f[g_.index(cells_[u])] * static_cast<float>(g_.resolution);
+    return to_candidates_[v] = std::move(to);
   }
-
-private:
   static constexpr double kSampleSpacing = 0.25;  ///< [m] between the scans along a leg (the seeable poses' step)
   void addView(int v) { seen_ += cover_.add(views_[v]); }
   void removeView(int v)
@@ -445,11 +485,15 @@ private:
   std::vector<int> stops_;
   std::map<int, int> in_stops_;
   std::map<std::pair<int, int>, int> in_legs_;
-  std::map<std::pair<int, int>, std::vector<int>> legs_;
+  std::map<std::pair<int, int>, int> legs_;
+  long scans_{0};
+  static constexpr std::size_t kMaxSampleViews = 20000;
+  std::unordered_map<std::size_t, View> samples_;
   std::map<std::pair<int, int>, double> dist_;
-  std::unordered_map<std::size_t, int> view_of_cell_;
-  std::vector<uint64_t> scratch_;
-  std::vector<uint32_t> touched_;
+  std::unordered_map<int, std::vector<float>> to_candidates_;
+  int n_candidates_{0};
+  std::vector<uint64_t> scratch_, scan_scratch_;
+  std::vector<uint32_t> touched_, scan_touched_;
 };
 }  // namespace
 
@@ -473,6 +517,7 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
     return false;
   }
   tour = Tour();
+  const auto t_begin = std::chrono::steady_clock::now();
   const int words = packedWords(g.width);
   const std::size_t total_words = static_cast<std::size_t>(words) * g.height;
   std::vector<uint64_t> target(total_words, 0);
@@ -499,6 +544,8 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
     views.push_back(st.scan(cells[v]));
   st.registerCandidates(n_candidates);
   tour.candidates = n_candidates - 1;
+  const auto t_views = std::chrono::steady_clock::now();
+  tour.views_seconds = std::chrono::duration<double>(t_views - t_begin).count();
 
   // 1. Lazy greedy set cover of the viewpoints alone: a view's gain only shrinks as others are
   //    added, so a stale gain is an upper bound and only the top of the queue needs a fresh count.
@@ -564,7 +611,7 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
   //    (the one that saves most first), move a stop to a candidate that costs less to visit, and
   //    re-improve the order; each move is kept only while the share stays seen.
   const double eps = 1e-6;
-  constexpr int kShiftTries = 6;
+  constexpr int kBisectTries = 8;
   for (int pass = 0; pass < 20; ++pass)
   {
     bool changed = false;
@@ -604,15 +651,14 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
       const bool last = p + 1 == static_cast<int>(cur.size());
       const int next = last ? -1 : cur[p + 1];
       const double L = st.dist(prev, v) + (last ? 0.0 : st.dist(v, next));
-      const std::vector<float> fp = st.localField(prev, L / g.resolution);
+      const std::vector<float> fp = st.toCandidates(prev);
       std::vector<std::pair<double, int>> cheaper;
       {
-        const std::vector<float> fn_field = last ? std::vector<float>() : st.localField(next, L / g.resolution);
-        const std::vector<float>* fn = last ? nullptr : &fn_field;
+        const std::vector<float> fn_copy = last ? std::vector<float>() : st.toCandidates(next);
+        const std::vector<float>* fn = last ? nullptr : &fn_copy;
         for (int u = 1; u < n_candidates; ++u)
         {
-          const std::size_t iu = g.index(cells[u]);
-          const double cost = (fp[iu] + (fn ? (*fn)[iu] : 0.0f)) * g.resolution;
+          const double cost = fp[u] + (fn ? (*fn)[u] : 0.0f);
           if (cost < L - eps && u != v)
             cheaper.push_back({ cost, u });
         }
@@ -635,16 +681,32 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
         return false;
       };
       // Cheapest first, where u's view alone makes up for v and its legs; then, as the new legs
-      // see much of what the old ones did, small shifts (the dearest cheaper ones) in full.
+      // see much of what the old ones did, a bisection over the cheaper ones in full (a cheaper
+      // candidate is nearer prev and next, so it tends to see less: roughly monotone).
       for (const auto& [cost, u] : cheaper)
         if (st.seen() + st.cover().gain(views[u]) >= needed && tryMove(u))
         {
           moved = changed = true;
           break;
         }
-      for (int i = static_cast<int>(cheaper.size()) - 1, tries = 0; !moved && i >= 0 && tries < kShiftTries; --i, ++tries)
-        if (tryMove(cheaper[i].second))
+      if (!moved)
+      {
+        int lo = 0, hi = static_cast<int>(cheaper.size()) - 1, best = -1;
+        for (int tries = 0; lo <= hi && tries < kBisectTries; ++tries)
+        {
+          const int mid = (lo + hi) / 2;
+          if (tryMove(cheaper[mid].second))
+          {
+            best = mid;
+            st.set(without);
+            hi = mid - 1;
+          }
+          else
+            lo = mid + 1;
+        }
+        if (best >= 0 && tryMove(cheaper[best].second))
           moved = changed = true;
+      }
       if (!moved)
         st.set(cur);
     }
@@ -663,6 +725,8 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
       break;
   }
 
+  tour.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_views).count();
+  tour.scans = static_cast<int>(st.scans());
   tour.seen = st.seen();
   tour.reached = tour.seen >= needed;
   const std::vector<int>& stops = st.stops();

@@ -46,6 +46,9 @@ struct Tour
   long seen{0};               ///< of them, seen from the viewpoints
   int candidates{0};          ///< lattice candidates considered
   bool reached{false};        ///< seen >= share x seeable (false: the lattice cannot see that much)
+  int scans{0};              ///< views scanned (candidates, start and the legs' samples)
+  double views_seconds{0};    ///< [s] scanning the candidates' views
+  double search_seconds{0};   ///< [s] cover, tour and local search
   double share() const { return seeable > 0 ? static_cast<double>(seen) / static_cast<double>(seeable) : 0.0; }
 };
 

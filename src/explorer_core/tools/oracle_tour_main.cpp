@@ -173,7 +173,7 @@ int main(int argc, char** argv)
     }
     const explorer_core::Cell sc = g.worldToCell(x, y);
     // Bump the version when the algorithm changes, so stale tours are not reused.
-    const double key[] = { 1.0 /*version*/, static_cast<double>(sc.x), static_cast<double>(sc.y), p.robot_radius,
+    const double key[] = { 2.0 /*version*/, static_cast<double>(sc.x), static_cast<double>(sc.y), p.robot_radius,
                            p.range, p.fov_deg, p.step, p.share, p.speed };
     uint64_t h = sa::fnv1a(yaml_bytes.data(), yaml_bytes.size());
     h = sa::fnv1a(image_bytes.data(), image_bytes.size(), h);
@@ -206,7 +206,8 @@ int main(int argc, char** argv)
     r << "oracle_length_m=" << tour.length << "\noracle_time_s=" << tour.time << "\nviewpoints="
       << tour.viewpoints.size() << "\ncandidates=" << tour.candidates << "\nseeable_m2=" << tour.seeable * cell_m2
       << "\nseen_m2=" << tour.seen * cell_m2 << "\nseen_share=" << tour.share() << "\nreached=" << (tour.reached ? 1 : 0)
-      << "\nplan_seconds=" << seconds << "\n";
+      << "\nscans=" << tour.scans << "\nviews_seconds=" << tour.views_seconds << "\nsearch_seconds="
+      << tour.search_seconds << "\nplan_seconds=" << seconds << "\n";
     result = r.str();
     std::ostringstream c;
     c.setf(std::ios::fixed);

@@ -12,7 +12,8 @@
 // DIR/seeable_<hash>.pgm with the hash over the world's YAML and image bytes, the start's component
 // (its smallest cell index), radius, range, fov and step: every start in one component shares it.
 // --path replays a lidar of --beams beams over --fov (the simulator's beam layout) and --range from
-// every pose of an exploration's path.csv against the world (perfect odometry in the simulator) and
+// every pose of an exploration's path.csv against the world (perfect odometry in the simulator;
+// --beams 0: the seeable area's dense full circle, an ideal lidar, as the oracle tour's views) and
 // prints path_seen_m2, path_coverage (share of the seeable cells seen), path_distance_m, and the
 // time and distance at which the seen share first reached --share: path_t_share_s,
 // path_distance_share_m (both "inf" when it never did).
@@ -108,7 +109,7 @@ int main(int argc, char** argv)
     else if (a == "--path")
       path_csv = v;
     else if (a == "--beams")
-      num(beams, 1, 100000);
+      num(beams, 0, 100000);
     else if (a == "--share")
       num(share, 0.0, 1.0);
     else
@@ -213,8 +214,11 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "seeable_area: --path: %s\n", error.c_str());
       return 1;
     }
-    const sa::PathCoverage c = sa::pathCoverage(
-        world.grid, seeable, path, sa::lidarAngles(static_cast<int>(std::lround(beams)), p.fov_deg), p.range, share);
+    const int n_beams = static_cast<int>(std::lround(beams));
+    const sa::PathCoverage c =
+        sa::pathCoverage(world.grid, seeable, path,
+                         n_beams > 0 ? sa::lidarAngles(n_beams, p.fov_deg) : sa::denseAngles(p.range, g.resolution),
+                         p.range, share);
     std::printf("path_poses=%zu\n", path.size());
     std::printf("path_seen_m2=%.3f\n", c.seen * cell_m2);
     std::printf("path_coverage=%.4f\n", c.ratio());

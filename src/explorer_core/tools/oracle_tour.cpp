@@ -282,8 +282,8 @@ public:
   Cover& cover() { return cover_; }
 
   /// Geodesic distance [m] between two views' cells (16-neighbour Dijkstra). A field costs one
-  /// pass over the grid and is large, so what is kept is the distances from its source to the
-  /// tour's stops, not the field.
+  /// pass over the grid and is large, so what is kept of it is the distances from its source to
+  /// the tour's stops and to every candidate, not the field.
   double dist(int a, int b)
   {
     if (a == b)
@@ -410,6 +410,7 @@ public:
   }
   long scans() const { return scans_; }
 
+  /// Views 0 .. n - 1 are the candidates (the start's first), those toCandidates() measures to.
   void registerCandidates(int n)
   {
     n_candidates_ = n;
@@ -595,8 +596,9 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
     for (std::size_t step = 1; step < chosen.size(); ++step)
     {
       int best = -1;
+      const int from = chosen[order.back()];
       for (std::size_t j = 1; j < chosen.size(); ++j)
-        if (!used[j] && (best < 0 || st.dist(chosen[order.back()], chosen[j]) < st.dist(chosen[order.back()], chosen[best])))
+        if (!used[j] && (best < 0 || st.dist(from, chosen[j]) < st.dist(from, chosen[best])))
           best = static_cast<int>(j);
       used[best] = true;
       order.push_back(best);
@@ -624,8 +626,8 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
       for (int p = 1; p < static_cast<int>(cur.size()); ++p)
       {
         const bool last = p + 1 == static_cast<int>(cur.size());
-        const double s = last ? st.dist(cur[p - 1], cur[p])
-                              : st.dist(cur[p - 1], cur[p]) + st.dist(cur[p], cur[p + 1]) - st.dist(cur[p - 1], cur[p + 1]);
+        const double in = st.dist(cur[p - 1], cur[p]);
+        const double s = last ? in : in + st.dist(cur[p], cur[p + 1]) - st.dist(cur[p - 1], cur[p + 1]);
         savings.push_back({ s, p });
       }
       std::sort(savings.rbegin(), savings.rend());

@@ -205,7 +205,8 @@ int main(int argc, char** argv)
     r.precision(3);
     r << "oracle_length_m=" << tour.length << "\noracle_time_s=" << tour.time << "\nviewpoints="
       << tour.viewpoints.size() << "\ncandidates=" << tour.candidates << "\nseeable_m2=" << tour.seeable * cell_m2
-      << "\nseen_m2=" << tour.seen * cell_m2 << "\nseen_share=" << tour.share() << "\nreached=" << (tour.reached ? 1 : 0)
+      << "\nseen_m2=" << tour.seen * cell_m2 << "\nseen_share=" << tour.share()
+      << "\nreached=" << (tour.reached ? 1 : 0)
       << "\nscans=" << tour.scans << "\nviews_seconds=" << tour.views_seconds << "\nsearch_seconds="
       << tour.search_seconds << "\nplan_seconds=" << seconds << "\n";
     result = r.str();

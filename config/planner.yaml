@@ -3,6 +3,8 @@
 turning_radius: 0.2          # [m] Dubins minimum turning radius (paper: 0.2 passes sharp turns, 0.4 fails)
 safety_margin: 0.10          # [m] clearance beyond robot_radius (room for pure pursuit cutting corners)
 narrow_safety_margin: 0.04   # [m] kept when no path keeps safety_margin (0.5 m doors for the 0.354 m Kobuki)
+narrow_detour_ratio: 1.5     # a full-margin path this many times the lower bound is planned narrow too; the narrow one wins if this many times shorter (0: off)
+keep_margin_slack: 0.05      # [m] a followed path is blocked only inside (its margin - this): one cell of noise at a jamb is no reroute
 free_max: 25                 # occupancy <= free_max is free (SLAM maps publish probabilities)
 occupied_min: 65             # occupancy >= occupied_min is an obstacle
 unknown_policy: free         # free | forbidden | near_start

@@ -808,18 +808,35 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
 {
   PlanResult first = planWith(req, params_);
   first.safety_margin = params_.safety_margin;
-  // Only a passage too narrow for the full margin gets the second try: a goal or a start too close
-  // to an obstacle keeps its typed refusal (goal_search_radius and start_escape_radius handle those).
-  if (first.status != PlanStatus::kNoSolution || !(params_.narrow_safety_margin < params_.safety_margin))
+  if (!(params_.narrow_safety_margin < params_.safety_margin))
+    return first;
+  // A passage too narrow for the full margin gets the second try (NO_SOLUTION), and so does a long
+  // detour around one (a path much longer than the lower bound). A goal or a start too close to an
+  // obstacle keeps its typed refusal (goal_search_radius and start_escape_radius handle those).
+  const double ratio = params_.narrow_detour_ratio;
+  const bool detour = first.status == PlanStatus::kSuccess && ratio > 0.0 &&
+                      first.stats.final_length > ratio * first.stats.lower_bound;
+  if (first.status != PlanStatus::kNoSolution && !detour)
     return first;
   PlannerParams narrow = params_;
   narrow.safety_margin = params_.narrow_safety_margin;
   PlanResult second = planWith(req, narrow);
   if (second.status != PlanStatus::kSuccess)
-    return first;  // the full-margin failure says more (and its partial path keeps the margin)
+    return first;  // the full-margin result says more (and its partial path keeps the margin)
+  if (detour && !(ratio * second.stats.final_length < first.stats.final_length))
+  {
+    first.stats.planning_time += second.stats.planning_time;
+    return first;  // the narrow passage saves too little to give up the margin
+  }
   second.safety_margin = narrow.safety_margin;
-  second.message = "narrow passage: the path keeps " + std::to_string(narrow.safety_margin) +
-                   " m beyond the robot radius (" + first.message + ")";
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed << "narrow passage: the path keeps " << narrow.safety_margin << " m beyond the robot radius (";
+  if (detour)
+    s << "keeping " << params_.safety_margin << " m it is " << first.stats.final_length << " m long)";
+  else
+    s << first.message << ")";
+  second.message = s.str();
   second.stats.planning_time += first.stats.planning_time;
   return second;
 }

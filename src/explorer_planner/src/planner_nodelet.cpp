@@ -185,7 +185,7 @@ private:
     if (!path.empty())
     {
       progress_ = nearestIndex(path, robot);
-      blocked = planner_->firstBlockedIndex(path, robot, progress_, session_.pathMargin());
+      blocked = planner_->firstBlockedIndex(path, robot, progress_, planner_->params().keepMargin(session_.pathMargin()));
       if (blocked >= 0)
         NODELET_INFO("planner: the map blocks the path at pose %d of %zu (%.2f, %.2f); replanning", blocked,
                      path.size(), path[static_cast<std::size_t>(blocked)].x, path[static_cast<std::size_t>(blocked)].y);

@@ -69,6 +69,10 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "safety_margin", safety_margin, "must be >= 0");
   if (!nonNegative(narrow_safety_margin))
     return refuse(why, "narrow_safety_margin", narrow_safety_margin, "must be >= 0");
+  if (!(narrow_detour_ratio == 0.0 || narrow_detour_ratio >= 1.0) || !std::isfinite(narrow_detour_ratio))
+    return refuse(why, "narrow_detour_ratio", narrow_detour_ratio, "must be 0 (off) or >= 1");
+  if (!nonNegative(keep_margin_slack))
+    return refuse(why, "keep_margin_slack", keep_margin_slack, "must be >= 0");
   if (free_max < 0 || free_max > 100)
     return refuse(why, "free_max", free_max, "must be in [0, 100]");
   if (occupied_min <= free_max || occupied_min > 100)

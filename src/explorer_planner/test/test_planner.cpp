@@ -680,6 +680,89 @@ TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
   EXPECT_DOUBLE_EQ(r.safety_margin, wide.params().safety_margin);
 }
 
+TEST(DubinsPlanner, ANarrowDoorBesideTheRobotBeatsALongDetour)
+{
+  // A wall across the room: a door 0.5 m wide right between start and goal, and a wide gap at
+  // the far end. Keeping the full margin means going round through the gap (about 3.5 times as
+  // long); the narrow door wins.
+  OccupancyGrid grid = emptyGrid(8, 8);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 1.75);
+  fillRect(grid, 3.9, 2.25, 4.1, 6.8);  // the gap: y 6.8 to the border at 7.95
+  PlanRequest req;
+  req.start = {3.0, 2.0, 0.0};
+  req.goal = {5.0, 2.0, 0.0};
+  req.use_goal_heading = false;
+  unsigned narrow_ok = 0;
+  for (int seed = 1; seed <= 3; ++seed)
+  {
+    PlannerParams p = testParams(seed);
+    p.max_iterations = 5000;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    const PlanResult r = planner.plan(req);
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << "seed " << seed << ": " << r.message;
+    if (r.safety_margin != p.narrow_safety_margin)
+    {
+      std::printf("seed %d: %s\n", seed, r.message.c_str());
+      continue;
+    }
+    EXPECT_NE(r.message.find("narrow passage"), std::string::npos) << r.message;
+    EXPECT_LT(r.stats.final_length, 4.0) << "seed " << seed;
+    EXPECT_EQ(planner.firstBlockedIndex(r.path, r.path.front(), 0, r.safety_margin), -1) << "seed " << seed;
+    ++narrow_ok;
+  }
+  EXPECT_GE(narrow_ok, 2u);
+
+  // Off: the full margin and the detour.
+  PlannerParams off = testParams(1);
+  off.narrow_detour_ratio = 0.0;
+  DubinsPlanner planner(off);
+  planner.setMap(grid);
+  const PlanResult r = planner.plan(req);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_DOUBLE_EQ(r.safety_margin, off.safety_margin);
+  EXPECT_GT(r.stats.final_length, 8.0);
+
+  PlannerParams bad = testParams(1);
+  bad.narrow_detour_ratio = 0.5;
+  std::string why;
+  EXPECT_FALSE(bad.validate(&why));
+  EXPECT_NE(why.find("narrow_detour_ratio"), std::string::npos) << why;
+}
+
+TEST(DubinsPlanner, OneCellOfNoiseAtAJambDoesNotBlockAFollowedPath)
+{
+  // A straight path through a 0.5 m door, 3 cm off its centre line, planned with the narrow
+  // margin: it keeps 0.04 m to the jambs' cells.
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 2.75);
+  fillRect(grid, 3.9, 3.25, 4.1, 6.0);
+  std::vector<Pose2D> path;
+  for (double x = 2.0; x <= 6.0; x += 0.05)
+    path.push_back({x, 2.97, 0.0});
+  DubinsPlanner planner(testParams(1));
+  planner.setMap(grid);
+  const PlannerParams& p = planner.params();
+  const double narrow = p.narrow_safety_margin;
+  ASSERT_EQ(planner.firstBlockedIndex(path, path.front(), 0, narrow), -1);
+
+  // The mapper marks one more cell of the jamb's face occupied (a beam's endpoint rounded into
+  // the door): the path no longer keeps the narrow margin, but keeps what a followed path must.
+  fillRect(grid, 3.95, 2.76, 4.05, 2.79);
+  planner.setMap(grid);
+  EXPECT_GE(planner.firstBlockedIndex(path, path.front(), 0, narrow), 0);
+  EXPECT_DOUBLE_EQ(p.keepMargin(narrow), 0.0);
+  EXPECT_DOUBLE_EQ(p.keepMargin(-1.0), p.safety_margin - p.keep_margin_slack);
+  EXPECT_EQ(planner.firstBlockedIndex(path, path.front(), 0, p.keepMargin(narrow)), -1);
+
+  // Something in the door itself blocks it at any margin.
+  fillRect(grid, 3.95, 2.9, 4.05, 3.0);
+  planner.setMap(grid);
+  EXPECT_GE(planner.firstBlockedIndex(path, path.front(), 0, p.keepMargin(narrow)), 0);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -127,7 +127,9 @@ public:
   const PlannerParams& params() const { return params_; }
 
   /// Plans keeping safety_margin; when no path does (NO_SOLUTION), once more keeping
-  /// narrow_safety_margin (a door 0.5 m wide for a 0.354 m robot).
+  /// narrow_safety_margin (a door 0.5 m wide for a 0.354 m robot). A path longer than
+  /// narrow_detour_ratio times the lower bound is planned again the narrow way too, and the narrow
+  /// path wins when it is narrow_detour_ratio times shorter.
   PlanResult plan(const PlanRequest& request) const;
 
   /**

@@ -29,6 +29,16 @@ struct PlannerParams
   /// (PlanResult::safety_margin).
   /// >= safety_margin: no second try.
   double narrow_safety_margin{0.04};
+  /// A path found keeping safety_margin that is longer than this times the Dubins lower bound is
+  /// planned once more keeping narrow_safety_margin, and the narrow path is taken when it is this
+  /// many times shorter: a 0.5 m door beside the robot is used rather than a detour through the
+  /// building. 0: the narrow margin only when no path keeps safety_margin.
+  double narrow_detour_ratio{1.5};
+  /// [m] A path being followed is blocked only when the map comes closer to it than the margin it
+  /// was planned with minus this slack (never below robot_radius alone): one cell of mapping noise
+  /// at a door jamb does not send the robot around the building. What the lidar sees closer than
+  /// robot_radius + collision_margin still stops the controller.
+  double keep_margin_slack{0.05};
   int free_max{25};                ///< occupancy values in [0, free_max] are free
   int occupied_min{65};            ///< values >= occupied_min are obstacles
   std::string unknown_policy{"free"};  ///< free | forbidden | near_start
@@ -73,6 +83,12 @@ struct PlannerParams
   bool validate(std::string* why = nullptr) const;
   UnknownPolicy unknownPolicy() const;
   double clearance() const { return robot_radius + safety_margin; }
+  /// The margin a path planned with `planned_margin` (< 0: safety_margin) must keep to stay valid.
+  double keepMargin(double planned_margin) const
+  {
+    const double m = planned_margin >= 0.0 ? planned_margin : safety_margin;
+    return m > keep_margin_slack ? m - keep_margin_slack : 0.0;
+  }
 };
 
 /**
@@ -87,6 +103,8 @@ void readParams(PlannerParams& p, Get&& get)
   get("robot_radius", p.robot_radius);
   get("safety_margin", p.safety_margin);
   get("narrow_safety_margin", p.narrow_safety_margin);
+  get("narrow_detour_ratio", p.narrow_detour_ratio);
+  get("keep_margin_slack", p.keep_margin_slack);
   get("free_max", p.free_max);
   get("occupied_min", p.occupied_min);
   get("unknown_policy", p.unknown_policy);

@@ -8,6 +8,7 @@ desired_linear_velocity: 0.3      # [m/s] cruise; the paper drove slowly for goo
 lookahead_time: 1.2               # [s]
 min_lookahead: 0.25               # [m]
 max_lookahead: 0.9                # [m]
+blocked_min_lookahead: 0.1        # [m] arc blocked (corner cut at a jamb): nearer carrots, halving down to this
 progress_search_distance: 1.0     # [m] projection window ahead of the progress
 
 # Speed regulation (Nav2 Regulated Pure Pursuit + the paper's heading-error adaptation)

@@ -174,15 +174,17 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
 
   // Lookahead point, in the path frame and in the robot frame.
   out.lookahead = adaptiveLookahead(last_v_, p.lookahead_time, p.min_lookahead, p.max_lookahead);
-  Point2 carrot = tracker_.carrot(robot.x, robot.y, out.lookahead);
-  if (remaining <= 0.0)
-    carrot = Point2{goal.x, goal.y};  // past the goal (outside tolerance): head back to it
-  out.carrot = carrot;
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
-  const double dx = carrot.x - robot.x, dy = carrot.y - robot.y;
-  const double cx = c * dx + s * dy;
-  const double cy = -s * dx + c * dy;
-  const double alpha = std::atan2(cy, cx);
+  const auto carrotAt = [&](double lookahead, Point2& carrot) {
+    carrot = remaining <= 0.0 ? Point2{goal.x, goal.y}  // past the goal (outside tolerance): head back to it
+                              : tracker_.carrot(robot.x, robot.y, lookahead);
+    const double dx = carrot.x - robot.x, dy = carrot.y - robot.y;
+    return Point2{c * dx + s * dy, -s * dx + c * dy};
+  };
+  Point2 carrot;
+  Point2 local = carrotAt(out.lookahead, carrot);
+  double alpha = std::atan2(local.y, local.x);
+  out.carrot = carrot;
 
   if (state_ == ControllerState::ROTATING && std::fabs(alpha) < p.rotate_exit_threshold)
     state_ = ControllerState::TRACKING;
@@ -196,23 +198,64 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   }
 
   // The commanded arc and its swept disc.
-  const double kappa = curvatureToPoint(cx, cy);
-  out.curvature = kappa;
-  const double cruise = recovery_ ? std::min(p.recovery_velocity, p.desired_linear_velocity) : p.desired_linear_velocity;
-  const double margin = recovery_ ? p.recovery_collision_margin : p.collision_margin;
+  double cruise = recovery_ ? std::min(p.recovery_velocity, p.desired_linear_velocity) : p.desired_linear_velocity;
+  double margin = recovery_ ? p.recovery_collision_margin : p.collision_margin;
   double check_length = std::max(p.min_collision_distance, cruise * p.collision_horizon);
   // Beyond the goal the robot will not drive: a wall just behind the goal must not stop it.
   check_length = std::min(check_length, std::max(remaining, 0.0) + p.stop_distance + p.collision_step);
-  ArcCheck arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + margin,
-                                p.robot_radius, scan_points, p.use_map_collision,
-                                recovery_ ? p.recovery_approach_tolerance : 1e-3);
+  const double needed = state_ == ControllerState::BLOCKED ? p.resume_distance : 0.0;
+  double kappa = 0.0, free_distance = 0.0;
+  ArcCheck arc;
+  const auto blockedArc = [&]() {
+    kappa = curvatureToPoint(local.x, local.y);
+    arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + margin, p.robot_radius,
+                         scan_points, p.use_map_collision, recovery_ ? p.recovery_approach_tolerance : 1e-3);
+    free_distance = arc.collision ? arc.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
+    return arc.collision &&
+           (free_distance <= needed || brakingSpeed(free_distance, p.max_linear_acceleration) < p.min_regulated_velocity);
+  };
+  bool blocked = blockedArc();
+  // Pure pursuit cuts the path's corners by up to the lookahead; where that arc meets a door jamb,
+  // a nearer carrot follows the path itself (which keeps the planner's margin) more closely.
+  for (double lookahead = 0.5 * out.lookahead; blocked && remaining > 0.0; lookahead *= 0.5)
+  {
+    lookahead = std::max(lookahead, p.blocked_min_lookahead);
+    if (lookahead >= out.lookahead)
+      break;
+    Point2 near_carrot;
+    const Point2 near_local = carrotAt(lookahead, near_carrot);
+    const double near_alpha = std::atan2(near_local.y, near_local.x);
+    if (std::fabs(near_alpha) > p.rotate_to_heading_threshold)
+    {
+      // The path turns under the robot: a disc turning in place touches nothing.
+      out.lookahead = lookahead;
+      out.carrot = near_carrot;
+      state_ = ControllerState::ROTATING;
+      turnInPlace(out, near_alpha, dt);
+      out.state = state_;
+      return out;
+    }
+    local = near_local;
+    out.lookahead = lookahead;
+    out.carrot = near_carrot;
+    blocked = blockedArc();
+    if (lookahead <= p.blocked_min_lookahead)
+      break;
+  }
+  if (blocked && !recovery_ && remaining > 0.0)
+  {
+    // Still blocked on the path itself, in a passage the planner could only pass with its narrow
+    // margin (a 0.5 m door): creep along it at the recovery speed and margin, as an escape does.
+    margin = p.recovery_collision_margin;
+    cruise = std::min(p.recovery_velocity, p.desired_linear_velocity);
+    check_length = std::min(std::max(p.min_collision_distance, cruise * p.collision_horizon),
+                            std::max(remaining, 0.0) + p.stop_distance + p.collision_step);
+    blocked = blockedArc();
+  }
+  out.curvature = kappa;
   out.clearance = arc.clearance;
   out.predicted_arc = std::move(arc.arc);
-  const double free_distance =
-      arc.collision ? arc.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
-  const double needed = state_ == ControllerState::BLOCKED ? p.resume_distance : 0.0;
-  if (arc.collision &&
-      (free_distance <= needed || brakingSpeed(free_distance, p.max_linear_acceleration) < p.min_regulated_velocity))
+  if (blocked)
   {
     char buf[200];
     std::snprintf(buf, sizeof(buf), "obstacle %.2f m ahead on the commanded arc (curvature %.2f 1/m; %s (%.3f, %.3f))",

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "explorer_controller/adaptive_pure_pursuit.h"
@@ -211,6 +212,81 @@ TEST(AdaptivePurePursuit, AMovingRobotDoesNotStopToAlignWithANewPath)
   out = c.compute(Pose2D{}, {}, 0.05);
   EXPECT_EQ(out.state, ControllerState::TRACKING) << "no turn in place";
   EXPECT_GT(out.linear, 0.0);
+}
+
+namespace
+{
+/// A robot standing 0.5 m before a door 0.44 m wide (jambs 4.3 cm beyond its radius, 0.4 m deep)
+/// follows a path through its middle that turns left with a 0.2 m radius 0.1 m before the door's
+/// end. Returns whether it reached the path's end without BLOCKED, and the least distance of its
+/// centre to a jamb point.
+bool driveThroughADoorIntoALeftTurn(const ControllerParams& p, double& least_distance, double jamb_y = 0.22)
+{
+  AdaptivePurePursuit c(p);
+  std::vector<Pose2D> path;
+  const double r = 0.2;
+  for (double x = -0.5; x < 0.1; x += 0.05)
+    path.push_back(Pose2D{x, 0.0, 0.0});
+  for (double a = 0.0; a < M_PI / 2; a += 0.05 / r)
+    path.push_back(Pose2D{0.1 + r * std::sin(a), r - r * std::cos(a), a});
+  for (double y = r; y <= 1.5 + 1e-9; y += 0.05)
+    path.push_back(Pose2D{0.1 + r, y, M_PI / 2});
+  std::vector<Point2> jambs;
+  for (double x = -0.3; x <= 0.1 + 1e-9; x += 0.01)
+  {
+    jambs.push_back(Point2{x, jamb_y});
+    jambs.push_back(Point2{x, -jamb_y});
+  }
+  Pose2D robot{-0.5, 0.0, 0.0};
+  EXPECT_TRUE(c.setPath(path, robot, nullptr));
+  ControlOutput out;
+  least_distance = 1e9;
+  for (int k = 0; k < 1200 && out.state != ControllerState::REACHED; ++k)
+  {
+    std::vector<Point2> seen;  // robot frame
+    const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
+    for (const auto& j : jambs)
+    {
+      seen.push_back(Point2{cy * (j.x - robot.x) + sy * (j.y - robot.y), -sy * (j.x - robot.x) + cy * (j.y - robot.y)});
+      least_distance = std::min(least_distance, std::hypot(j.x - robot.x, j.y - robot.y));
+    }
+    out = c.compute(robot, seen, 0.05);
+    if (out.state == ControllerState::BLOCKED)
+      return false;
+    robot.x += out.linear * std::cos(robot.yaw) * 0.05;
+    robot.y += out.linear * std::sin(robot.yaw) * 0.05;
+    robot.yaw = explorer_core::normalizeAngle(robot.yaw + out.angular * 0.05);
+  }
+  return out.state == ControllerState::REACHED;
+}
+}  // namespace
+
+TEST(AdaptivePurePursuit, ALeftTurnRightAfterADoorIsDrivenByFollowingThePathCloser)
+{
+  // Pure pursuit's arc to a carrot on the turn cuts the corner into the left jamb; a nearer carrot
+  // follows the path, which clears the jambs.
+  ControllerParams p;
+  double least = 0.0;
+  EXPECT_TRUE(driveThroughADoorIntoALeftTurn(p, least));
+  EXPECT_GE(least, p.robot_radius + p.collision_margin - 0.005);
+  // Without the nearer carrots (and without creeping) the robot stops in the door.
+  p.blocked_min_lookahead = p.max_lookahead;
+  p.recovery_collision_margin = p.collision_margin;
+  EXPECT_FALSE(driveThroughADoorIntoALeftTurn(p, least));
+}
+
+TEST(AdaptivePurePursuit, ADoorNarrowerThanTheMarginIsCreptThroughWithTheRecoveryMargin)
+{
+  // Jambs 2.3 cm beyond the robot's radius: inside collision_margin even on the path's centre
+  // line (a 0.5 m door that the planner passes with its narrow margin). The robot creeps through
+  // at the recovery speed, keeping recovery_collision_margin.
+  ControllerParams p;
+  double least = 0.0;
+  const double jamb = p.robot_radius + 0.023;
+  EXPECT_TRUE(driveThroughADoorIntoALeftTurn(p, least, jamb));
+  EXPECT_GE(least, p.robot_radius + p.recovery_collision_margin - 0.005);
+  p.recovery_collision_margin = p.collision_margin;
+  EXPECT_FALSE(driveThroughADoorIntoALeftTurn(p, least, jamb));
 }
 
 TEST(AdaptivePurePursuit, ObstacleBesideSlowsDownButDoesNotStop)

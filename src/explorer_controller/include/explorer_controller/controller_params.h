@@ -26,6 +26,9 @@ struct ControllerParams
   double lookahead_time{1.2};           ///< lookahead = lookahead_time * |v|, clamped to [min, max]
   double min_lookahead{0.25};
   double max_lookahead{0.9};
+  /// When the arc to the lookahead point is blocked (pure pursuit cutting a corner at a door jamb),
+  /// nearer points on the path are tried, halving the lookahead down to this [m].
+  double blocked_min_lookahead{0.1};
   double progress_search_distance{1.0};  ///< how far ahead of the last progress the projection looks
 
   // Speed regulation.
@@ -96,6 +99,7 @@ struct ControllerParams
     non_negative("lookahead_time", lookahead_time);
     positive("min_lookahead", min_lookahead);
     positive("max_lookahead", max_lookahead);
+    positive("blocked_min_lookahead", blocked_min_lookahead);
     check(min_lookahead <= max_lookahead, "min_lookahead " + std::to_string(min_lookahead) +
                                               " exceeds max_lookahead " + std::to_string(max_lookahead));
     positive("progress_search_distance", progress_search_distance);
@@ -163,6 +167,7 @@ void forEachParam(ControllerParams& p, F&& f)
   f("lookahead_time", p.lookahead_time);
   f("min_lookahead", p.min_lookahead);
   f("max_lookahead", p.max_lookahead);
+  f("blocked_min_lookahead", p.blocked_min_lookahead);
   f("progress_search_distance", p.progress_search_distance);
   f("regulated_min_radius", p.regulated_min_radius);
   f("heading_slowdown_angle", p.heading_slowdown_angle);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <numeric>
 #include <utility>
@@ -618,7 +619,7 @@ void FrontierDetector::resetWavefront()
   reached_.size = 0;
 }
 
-void FrontierDetector::wavefront(std::size_t start)
+void FrontierDetector::wavefront(const std::vector<std::size_t>& starts)
 {
   const std::ptrdiff_t rb = static_cast<std::ptrdiff_t>(row_bits_);
   const std::ptrdiff_t off[8] = {1, -1, rb, -rb, rb + 1, rb - 1, -rb + 1, -rb - 1};
@@ -640,11 +641,17 @@ void FrontierDetector::wavefront(std::size_t start)
   const uint64_t* dilated = dilated_.data();
   uint32_t* dist = dist_.data();
   auto has = [](const uint64_t* m, std::size_t b) { return (m[b >> 6] >> (b & 63)) & 1u; };
-  dist[start] = 0;
-  visited[start >> 6] |= 1ull << (start & 63);
-  push(reached_, static_cast<uint32_t>(start));
-  push(bucket[0], static_cast<uint32_t>(start));
-  std::size_t pending = 1;
+  std::size_t pending = 0;
+  for (const std::size_t start : starts)
+  {
+    if (visited[start >> 6] & (1ull << (start & 63)))
+      continue;
+    dist[start] = 0;
+    visited[start >> 6] |= 1ull << (start & 63);
+    push(reached_, static_cast<uint32_t>(start));
+    push(bucket[0], static_cast<uint32_t>(start));
+    ++pending;
+  }
   for (uint32_t d = 0; pending > 0; ++d)
   {
     auto& b = bucket[d % kBuckets];
@@ -718,37 +725,40 @@ ReachStatus FrontierDetector::computeReachability(const explorer_core::Pose2D& r
     error = s.str();
     return ReachStatus::kPoseOutsideMap;
   }
-  // The robot's own cell may be unknown (a fresh map) or marked by noise: start from the nearest
-  // free cell under the footprint instead. Clear cells are preferred over dilated ones, so that
-  // a robot touching a wall starts from the clear side when there is one within its radius.
-  Cell start{-1, -1};
+  // The robot's own cell may be unknown (a fresh map) or marked by noise: the wavefront starts
+  // from the free cells under the footprint instead. Clear cells are preferred over dilated ones,
+  // so that a robot touching a wall starts from the clear side when there is one within its
+  // radius; every clear cell under it is a start, since in a door whose dilation is broken by a
+  // noisy cell the nearest clear cell can be a pocket of its own, cut off from the rooms.
   const int r = std::max(1, static_cast<int>(std::ceil(params_.robot_radius / g.resolution)));
-  double best = 1e300;
+  std::vector<std::size_t>& starts = starts_;
+  starts.clear();
+  Cell nearest_dilated{-1, -1};
+  int nearest_d2 = std::numeric_limits<int>::max();
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
     {
       const Cell c{rc.x + dx, rc.y + dy};
       if (dx * dx + dy * dy > r * r || !g.contains(c))
         continue;
-      const bool is_clear = test(clear_, bit(c.x, c.y));
-      if (!is_clear && !test(dilated_, bit(c.x, c.y)))
-        continue;
-      // Prefer clear cells, then dilated ones, then distance.
-      const double score = (is_clear ? 0.0 : 1e6) + dx * dx + dy * dy;
-      if (score < best)
+      if (test(clear_, bit(c.x, c.y)))
+        starts.push_back(bit(c.x, c.y));
+      else if (test(dilated_, bit(c.x, c.y)) && dx * dx + dy * dy < nearest_d2)
       {
-        best = score;
-        start = c;
+        nearest_d2 = dx * dx + dy * dy;
+        nearest_dilated = c;
       }
     }
-  if (start.x < 0)
+  if (starts.empty() && nearest_dilated.x >= 0)
+    starts.push_back(bit(nearest_dilated.x, nearest_dilated.y));
+  if (starts.empty())
   {
     s << "frontiers: robot (" << robot.x << ", " << robot.y << ") in cell (" << rc.x << ", " << rc.y
       << ") has no free cell within its radius " << params_.robot_radius << " m";
     error = s.str();
     return ReachStatus::kPoseInObstacle;
   }
-  wavefront(bit(start.x, start.y));
+  wavefront(starts);
   reach_valid_ = true;
   for (Frontier& f : frontiers)
     placeViewpoint(f);

@@ -279,6 +279,39 @@ TEST(Reachability, RobotInsideDilatedZoneCanLeave)
   EXPECT_TRUE(r.frontiers[0].reachable);
 }
 
+TEST(Reachability, ARobotInADoorClosedByTheDilationReachesBothRooms)
+{
+  // A Kobuki (0.177 m + 0.04 m dilation) stands in a 0.40 m door of a one-cell wall: the dilated
+  // map closes the door, and the clear cells under the robot lie on both sides of it. Each side's
+  // frontier is reachable (the wavefront starts from all of them, not from the nearest alone).
+  OccupancyGrid g = makeGrid(120, 60, kOccupied, 0.05);
+  fillRect(g, 1, 1, 118, 58, kFree);
+  fillRect(g, 60, 1, 60, 58, kOccupied);  // the wall, x = 3.00-3.05 m
+  fillRect(g, 60, 26, 60, 33, kFree);     // the door, 8 cells = 0.40 m
+  fillRect(g, 20, 10, 22, 50, kUnknown);  // an unknown strip in the left room ...
+  fillRect(g, 97, 10, 99, 50, kUnknown);  // ... and one in the right room
+  FrontierParams p;
+  p.min_frontier_length = 0.0;
+  p.max_frontier_extent = 100.0;
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  ASSERT_GE(fs.size(), 2u);
+  const Pose2D robot{g.geometry.cellCenterX(60), 1.5, 0.0};
+  ASSERT_FALSE(d.isClear(g.geometry.worldToCell(robot.x, robot.y)));  // the door is closed to the dilation
+  ASSERT_EQ(d.computeReachability(robot, fs, err), ReachStatus::kOk) << err;
+  for (const Frontier& f : fs)
+  {
+    EXPECT_TRUE(f.reachable) << "frontier at x " << f.centroid_x;
+    EXPECT_GT(f.path_distance, 1.5);
+  }
+  // From inside the left room only the left frontier is reachable: the door stays closed.
+  ASSERT_EQ(d.computeReachability(Pose2D{1.5, 1.5, 0.0}, fs, err), ReachStatus::kOk) << err;
+  for (const Frontier& f : fs)
+    EXPECT_EQ(f.reachable, f.centroid_x < 3.0) << "frontier at x " << f.centroid_x;
+}
+
 TEST(BadInput, ClearErrorsOrEmptyResultsNeverACrash)
 {
   FrontierParams p = smallRobot();

@@ -116,9 +116,10 @@ const char* toString(ReachStatus s);
  *     replaced by the nearest reachable cell within viewpoint_search_radius. The heading faces the
  *     unknown side of the frontier.
  *  4. Reachability. One wavefront (Dijkstra with 8-neighbour steps of 1 and sqrt(2) cells,
- *     bucket queue) from the robot over the free cells outside the dilated obstacles gives every
- *     viewpoint's reachability and path distance at once. A robot that stands inside the dilated
- *     zone may leave it: the wavefront enters dilated cells only from dilated cells.
+ *     bucket queue) from the clear cells under the robot's footprint over the free cells outside
+ *     the dilated obstacles gives every viewpoint's reachability and path distance at once. A
+ *     robot with no clear cell under it (inside the dilated zone) may leave it: the wavefront
+ *     enters dilated cells only from dilated cells.
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
  *     the distinct unknown cells that are not hidden behind an obstacle.
  *
@@ -196,7 +197,7 @@ private:
                      std::vector<uint32_t>& keys) const;
   void splitAndEmit(std::vector<explorer_core::Cell>& cells, std::vector<Frontier>& out) const;
   void resetWavefront();
-  void wavefront(std::size_t start);
+  void wavefront(const std::vector<std::size_t>& starts);
   void placeViewpoint(Frontier& f);
   double frontierNormalYaw(const Frontier& f) const;
 
@@ -234,6 +235,7 @@ private:
   std::vector<uint32_t, detail::HugePageAllocator<uint32_t>> dist_;
   std::array<detail::CellQueue, kDiagonal + 1> buckets_;  ///< Dial's queue, one bucket per distance mod 15
   detail::CellQueue reached_;  ///< bit indices of the reached cells, to reset visited_ cheaply
+  std::vector<std::size_t> starts_;  ///< the wavefront's start cells (reused between updates)
   bool reach_valid_{false};
 
   std::vector<uint32_t> gain_stamp_;  ///< per cell of the sensor window: last viewpoint that counted it

@@ -25,6 +25,7 @@ min_switch_interval: 5.0      # [s] between voluntary goal switches
 max_time: 0.0                 # [s] of exploration; 0 = no limit (the launch files set it)
 max_consecutive_failures: 12  # then end with the last failure's outcome
 blacklist_retries: 2          # only blacklisted frontiers left: clear the blacklist, try again (this often)
+unreachable_retries: 1        # only unreachable frontiers left: escape move + fresh look this often before complete
 exhausted_radius: 0.5         # [m] a frontier whose viewpoint is this close to a goal already reached
                               # is exhausted (seen from there as well as it can be): skipped; 0: off
 

@@ -94,6 +94,8 @@ bool LoopParams::validate(std::string* why) const
     s << "exhausted_radius " << exhausted_radius << " must be >= 0 (0: off)";
   else if (blacklist_retries < 0)
     s << "blacklist_retries " << blacklist_retries << " must be >= 0";
+  else if (unreachable_retries < 0)
+    s << "unreachable_retries " << unreachable_retries << " must be >= 0";
   else if (!(min_gain_area > 0.0))
     s << "min_gain_area " << min_gain_area << " must be > 0";
   else if (!(stall_timeout >= 0.0))
@@ -240,9 +242,28 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     // Frontiers that failed recently and are still there: not complete. Blacklisted places that
     // have been explored since (no frontier left there) do not count, nor exhausted ones.
     Outcome o = Outcome::kComplete;
+    constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
+    if (excluded_here + in.blacklisted_frontiers == 0 && in.unreachable_frontiers > 0)
+    {
+      // Unreachable from here, now: a fresh look first, then an escape move (out of the door
+      // whose dilation closed around the robot), then a fresh look again.
+      if (unreachable_wait_until_ < 0.0 || in.now < unreachable_wait_until_)
+      {
+        if (unreachable_wait_until_ < 0.0)
+          unreachable_wait_until_ = in.now + kFreshFrontiersWait;
+        return cmd;
+      }
+      if (unreachable_escapes_ < params_.unreachable_retries)
+      {
+        ++unreachable_escapes_;
+        cmd.escape = true;
+        cmd.escape_for_unreachable = true;
+        unreachable_wait_until_ = in.now + kFreshFrontiersWait;
+        return cmd;
+      }
+    }
     if (excluded_here + in.blacklisted_frontiers > 0)
     {
-      constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
       if (in.now < retry_wait_until_)
         return cmd;
       if (blacklist_clears_ < params_.blacklist_retries)
@@ -261,6 +282,8 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     return cmd;
   }
   ever_had_frontiers_ = true;
+  unreachable_escapes_ = 0;
+  unreachable_wait_until_ = -1.0;
   goal_ = best->viewpoint;
   goal_cost_ = best->cost;
   best_distance_ = in.pose ? distance(*in.pose, *goal_) : std::numeric_limits<double>::infinity();

@@ -128,6 +128,7 @@ private:
     pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
     pnh.param("exhausted_radius", p.exhausted_radius, p.exhausted_radius);
     pnh.param("blacklist_retries", p.blacklist_retries, p.blacklist_retries);
+    pnh.param("unreachable_retries", p.unreachable_retries, p.unreachable_retries);
     pnh.param("min_gain_area", p.min_gain_area, p.min_gain_area);
     pnh.param("stall_timeout", p.stall_timeout, p.stall_timeout);
     pnh.param("max_stalls", p.max_stalls, p.max_stalls);
@@ -195,6 +196,7 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<FrontierGoal> goals;
     blacklisted_frontiers_ = 0;
+    unreachable_frontiers_ = 0;
     all_frontiers_.clear();
     for (const auto& f : msg->frontiers)
     {
@@ -207,8 +209,12 @@ private:
           have_map_ ? f.information_gain * map_.geometry.resolution * map_.geometry.resolution : -1.0;
       const bool worth_it = !(loop_params_.min_frontier_gain > 0.0 && gain_area >= 0.0 &&
                               gain_area < loop_params_.min_frontier_gain);
-      if (f.reachable && f.blacklisted && worth_it)
+      // A blacklisted frontier counts as such whether reachable from here or not (it was a goal,
+      // so it was reachable once): the run ends as all_blacklisted, never complete, while it stays.
+      if (f.blacklisted && worth_it)
         ++blacklisted_frontiers_;
+      else if (!f.reachable && worth_it)
+        ++unreachable_frontiers_;
       if (!f.reachable || f.blacklisted)
         continue;
       goals.push_back(FrontierGoal{vp, f.cost, gain_area});
@@ -391,6 +397,7 @@ private:
     }
     in.frontiers = frontiers_;
     in.blacklisted_frontiers = blacklisted_frontiers_;
+    in.unreachable_frontiers = unreachable_frontiers_;
     in.all_frontiers = all_frontiers_;
     in.goal_status = goalStatus(in.now);
     in.known_area = coverage_.known_m2;
@@ -426,7 +433,10 @@ private:
 
     const LoopState before = loop_->state();
     const LoopCommand cmd = loop_->step(in);
-    if (cmd.escape)
+    if (cmd.escape_for_unreachable)
+      NODELET_WARN("explorer: %zu frontiers left, none reachable from (%.2f, %.2f): an escape move, then a fresh look",
+                   in.unreachable_frontiers, pose.x, pose.y);
+    else if (cmd.escape)
       NODELET_WARN("explorer: stalled (no new area and no approach for %.0f s, stall %u): giving up the goal",
                    loop_params_.stall_timeout, loop_->stalls());
     apply(cmd);
@@ -732,6 +742,7 @@ private:
   std::optional<std::vector<FrontierGoal>> frontiers_;
   unsigned frontiers_count_{0};
   std::size_t blacklisted_frontiers_{0};
+  std::size_t unreachable_frontiers_{0};
   std::vector<explorer_core::Pose2D> all_frontiers_;  ///< every viewpoint of the last FrontierArray
   std::vector<Point2> boundary_;
   unsigned plans_{0};

@@ -127,6 +127,62 @@ TEST(ExplorationLoop, AllBlacklistedWhenTheFrontierNodeHoldsBlacklistedOnes)
   EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
 }
 
+TEST(ExplorationLoop, UnreachableFrontiersGetAFreshLookAndAnEscapeBeforeCompletion)
+{
+  // The robot stands in a door where the dilated map closes: the frontier node calls the two
+  // frontiers left unreachable. Not complete yet: a wait for fresh frontiers, an escape move, a
+  // wait again; a frontier reachable again is a goal, and only a standing verdict completes.
+  ExplorationLoop loop{LoopParams{}};
+  loop.step(ready(0.0, {kA}));
+  LoopInputs in = ready(5.0, {}, GoalStatus::kSucceeded, Pose2D{3, 0, 0});
+  in.unreachable_frontiers = 2;
+  LoopCommand cmd = loop.step(in);
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_FALSE(cmd.escape);
+  in = ready(6.0, {});
+  in.unreachable_frontiers = 2;
+  EXPECT_FALSE(loop.step(in).finished);  // still within the wait
+  in.now = 8.5;
+  cmd = loop.step(in);
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_TRUE(cmd.escape);
+  EXPECT_TRUE(cmd.escape_for_unreachable);
+  // After the move one frontier is reachable again: it is the next goal.
+  cmd = loop.step(ready(12.0, {kB}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  // Reached; one unreachable frontier left, and it stays so after the escape: complete.
+  in = ready(20.0, {}, GoalStatus::kSucceeded, Pose2D{0, 5, 0});
+  in.unreachable_frontiers = 1;
+  EXPECT_FALSE(loop.step(in).finished);
+  in = ready(23.5, {});
+  in.unreachable_frontiers = 1;
+  cmd = loop.step(in);
+  EXPECT_TRUE(cmd.escape);  // the retry count starts again after each goal
+  in.now = 27.0;
+  cmd = loop.step(in);
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_FALSE(cmd.escape);
+  EXPECT_EQ(loop.outcome(), Outcome::kComplete);
+
+  // With no retries the verdict stands after the fresh look alone.
+  LoopParams p;
+  p.unreachable_retries = 0;
+  ExplorationLoop quick{p};
+  in = ready(0.0, {});
+  in.unreachable_frontiers = 1;
+  EXPECT_FALSE(quick.step(in).finished);
+  in.now = 3.5;
+  cmd = quick.step(in);
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_FALSE(cmd.escape);
+  EXPECT_EQ(quick.outcome(), Outcome::kNoFrontiers);  // none was ever reachable: boxed in
+  p.unreachable_retries = -1;
+  std::string why;
+  EXPECT_FALSE(p.validate(&why));
+  EXPECT_NE(why.find("unreachable_retries"), std::string::npos) << why;
+}
+
 TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
 {
   LoopParams p;

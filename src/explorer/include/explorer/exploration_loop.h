@@ -102,6 +102,10 @@ struct LoopParams
   /// exploration ends as all_blacklisted. A goal that failed once (a sensor hiccup, an unlucky
   /// plan) does not end an exploration with half the building unknown.
   int blacklist_retries{2};
+  /// Only unreachable frontiers left (LoopInputs::unreachable_frontiers): this many escape moves,
+  /// each followed by a fresh look, before the exploration is complete; counted again after each
+  /// goal the loop could send. 0: complete at once.
+  int unreachable_retries{1};
   /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
   /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
   /// "Complete" means no frontier is left from which the robot could still see more. 0: off.
@@ -118,9 +122,14 @@ struct LoopInputs
   std::optional<explorer_core::Pose2D> pose;  ///< robot in the map frame
   /// Ranked frontiers (best first), reachable and not blacklisted; nullopt when none arrived yet.
   std::optional<std::vector<FrontierGoal>> frontiers;
-  /// Reachable frontiers left out of `frontiers` because they are blacklisted (by the frontier
-  /// node): when nothing else is left, the exploration ends as all_blacklisted, not complete.
+  /// Frontiers left out of `frontiers` because they are blacklisted (by the frontier node),
+  /// reachable from here or not: when nothing else is left, the run ends as all_blacklisted.
   std::size_t blacklisted_frontiers{0};
+  /// Frontiers worth a visit that the frontier node calls unreachable (not blacklisted). When
+  /// nothing else is left they do not end the exploration at once: the reachability of a robot
+  /// standing in a door, where the dilated map closes, is no verdict. The loop waits for fresh
+  /// frontiers and asks for an escape move (unreachable_retries) before it calls it complete.
+  std::size_t unreachable_frontiers{0};
   /// Viewpoints of every frontier of the same message, reachable or not, blacklisted or not: the
   /// goal's frontier still exists while one lies near it, even when the frontier node calls it
   /// unreachable for a moment (a door closing and opening again as the map is refined). Empty: the
@@ -145,6 +154,8 @@ struct LoopCommand
   /// The loop stalled: an escape move (out of a tight spot) before the next goal, which the loop
   /// selects at its next step.
   bool escape{false};
+  /// The escape is for frontiers unreachable from where the robot stands (no goal failed).
+  bool escape_for_unreachable{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 
@@ -241,6 +252,8 @@ private:
   std::size_t exhausted_frontiers_{0};
   std::size_t unproductive_frontiers_{0};
   int blacklist_clears_{0};
+  int unreachable_escapes_{0};  ///< escape moves since the last goal, for unreachable frontiers
+  double unreachable_wait_until_{-1.0};  ///< only unreachable frontiers: fresh ones awaited until then
   double retry_wait_until_{-1.0};  ///< after a clear: fresh frontiers are awaited until then
 };
 

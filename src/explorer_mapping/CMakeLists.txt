@@ -18,9 +18,12 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: links explorer_core only.
-add_library(${PROJECT_NAME} src/log_odds_mapper.cpp src/node_params.cpp)
-target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES})
+find_package(Ceres REQUIRED)
+
+# ROS-free core: links explorer_core and Ceres (the scan matcher's refinement).
+add_library(${PROJECT_NAME} src/log_odds_mapper.cpp src/scan_matcher.cpp src/ceres_refinement.cpp
+  src/motion_filter.cpp src/matching_mapper.cpp src/node_params.cpp)
+target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES} Ceres::ceres)
 
 add_library(${PROJECT_NAME}_nodelet src/mapping_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
@@ -45,6 +48,8 @@ if(CATKIN_ENABLE_TESTING)
   # Target names carry the package name: plain test_* names clash across packages in one workspace.
   catkin_add_gtest(${PROJECT_NAME}_test_log_odds_mapper test/test_log_odds_mapper.cpp)
   target_link_libraries(${PROJECT_NAME}_test_log_odds_mapper ${PROJECT_NAME})
+  catkin_add_gtest(${PROJECT_NAME}_test_scan_matcher test/test_scan_matcher.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_scan_matcher ${PROJECT_NAME})
   catkin_add_gtest(${PROJECT_NAME}_test_config test/test_config.cpp)
   target_compile_definitions(${PROJECT_NAME}_test_config PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_link_libraries(${PROJECT_NAME}_test_config ${PROJECT_NAME} yaml-cpp)

@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     Log-odds occupancy-grid mapper for explorer: a ROS-free core (LogOddsMapper: inverse sensor
-    model, exact ray traversal from explorer_core, growing or fixed map, dirty-region export) and a
+    model, exact ray traversal from explorer_core, growing or fixed map, dirty-region export; scan-to-map
+    matching, correlative search and Ceres refinement, with a motion filter) and a
     nodelet that maps from scan and tf, live or under rosbag play --clock, publishes a latched /map
     and map -> odom, and saves the map in map_server format.
   </description>
@@ -23,6 +24,7 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>libceres-dev</depend>
   <test_depend>yaml-cpp</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

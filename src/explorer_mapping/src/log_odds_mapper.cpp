@@ -12,7 +12,7 @@ namespace explorer_mapping
 {
 namespace
 {
-constexpr double kScale = 1000.0;  // storage units per log-odds unit
+constexpr double kScale = LogOddsMapper::kUnitsPerLogOdds;  // storage units per log-odds unit
 constexpr double kMaxLogOdds = 30.0;
 // Marks a cell that holds a return in the scan being integrated; below every clamped value.
 constexpr int16_t kHitMark = std::numeric_limits<int16_t>::min();
@@ -215,6 +215,7 @@ void LogOddsMapper::reset()
   geometry_.origin_y = params_.origin_y;
   origin_cells_x_ = 0;
   origin_cells_y_ = 0;
+  scans_integrated_ = 0;
   cells_.assign(geometry_.size(), 0);
   dirty_ = CellBox{};
 }
@@ -378,7 +379,29 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
   // Pass 3: one hit per marked cell.
   for (const auto& hc : hit_cells_)
     cells[hc.first] = static_cast<int16_t>(std::min(hc.second + hit_, static_cast<int>(max_)));
+  if (!beams_.empty())
+    ++scans_integrated_;
   return stats;
+}
+
+void LogOddsMapper::readRegion(const CellBox& box, std::vector<int16_t>& out) const
+{
+  out.clear();
+  if (box.empty())
+    return;
+  const int bw = box.max_x - box.min_x + 1;
+  const int bh = box.max_y - box.min_y + 1;
+  out.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0);
+  const int x0 = std::max(box.min_x, 0);
+  const int x1 = std::min(box.max_x, geometry_.width - 1);
+  if (x0 > x1)
+    return;
+  for (int y = std::max(box.min_y, 0); y <= std::min(box.max_y, geometry_.height - 1); ++y)
+  {
+    const int16_t* src = cells_.data() + geometry_.index(x0, y);
+    std::copy(src, src + (x1 - x0 + 1),
+              out.begin() + static_cast<std::ptrdiff_t>(y - box.min_y) * bw + (x0 - box.min_x));
+  }
 }
 
 void LogOddsMapper::ensureContains(double gx_min, double gy_min, double gx_max, double gy_max)

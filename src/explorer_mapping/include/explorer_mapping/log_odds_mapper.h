@@ -155,6 +155,15 @@ public:
   double logOddsAt(int cx, int cy) const;
   /// The exported value of a cell: -1 unknown, 0 free, 100 occupied.
   int8_t valueAt(int cx, int cy) const;
+  /// Storage units per log-odds unit of readRegion()'s values.
+  static constexpr double kUnitsPerLogOdds = 1000.0;
+  /**
+   * The stored log-odds (kUnitsPerLogOdds per unit) of the cells of `box`, row-major, box width x
+   * height, row 0 at box.min_y; cells outside the grid read 0 (unknown). Empty when the box is.
+   */
+  void readRegion(const CellBox& box, std::vector<int16_t>& out) const;
+  /// Number of scans integrate() has placed in the map (reset() zeroes it).
+  long long scansIntegrated() const { return scans_integrated_; }
 
   /// Cells changed since the last export (in current cell coordinates; growth shifts it along).
   const CellBox& dirtyBox() const { return dirty_; }
@@ -193,6 +202,7 @@ private:
   std::vector<int16_t> cells_;
   int16_t hit_, miss_, min_, max_, occupied_, free_;  // params in storage units
   CellBox dirty_;
+  long long scans_integrated_{0};
 
   // Scratch reused from scan to scan (no allocation in the steady state).
   std::vector<Beam> beams_;

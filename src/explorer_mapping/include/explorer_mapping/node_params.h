@@ -14,6 +14,14 @@ struct MappingNodeParams
   /// laser pose is looked up in odom_frame; false: a SLAM or localizer provides map -> odom and the
   /// laser pose is looked up in map_frame.
   bool publish_map_to_odom{true};
+  /// true: each scan is matched against the map before integration (MatchingMapper) and map -> odom
+  /// is the correction, on /tf at map_to_odom_rate; false: odometry alone, map -> odom a static
+  /// identity (needs publish_map_to_odom).
+  bool scan_matching{false};
+  double map_to_odom_rate{20.0};    ///< [Hz] of map -> odom on /tf with scan_matching
+  /// [s] map -> odom is stamped this far ahead of now, as gmapping and amcl do, so that lookups at
+  /// the latest odometry stamp find it; must cover one period of map_to_odom_rate.
+  double transform_tolerance{0.1};
   double map_rate{2.0};           ///< /map and map_metadata publications per second [Hz], when changed
   int scan_queue_size{100};       ///< scans held while waiting for tf (bag playback bursts)
   std::string save_path{"map"};   ///< default base path of ~save_map (<path>.pgm + <path>.yaml)
@@ -28,6 +36,9 @@ void readParams(Get&& get, MappingNodeParams& p)
   get("map_frame", p.map_frame);
   get("odom_frame", p.odom_frame);
   get("publish_map_to_odom", p.publish_map_to_odom);
+  get("scan_matching", p.scan_matching);
+  get("map_to_odom_rate", p.map_to_odom_rate);
+  get("transform_tolerance", p.transform_tolerance);
   get("map_rate", p.map_rate);
   get("scan_queue_size", p.scan_queue_size);
   get("save_path", p.save_path);

@@ -26,8 +26,31 @@ max_range: 0.0              # [m] returns beyond are cleared up to here, no hit;
 clear_no_return: false      # +inf or r >= range_max: clear free space (off: glass and black surfaces return nothing)
 no_return_clear_range: 5.0  # [m] how far such beams clear when clear_no_return
 
+# Scan-to-map matching (docs/mapping.md, "Scan matching"): each scan is matched against the map
+# (correlative search, coarse to fine) before it is integrated, and map -> odom on /tf is the
+# correction. false: odometry alone and a static identity map -> odom, exactly as before.
+scan_matching: false
+match_linear_window: 0.2       # [m] search +- this around the odometry prediction along x and y
+match_angular_window: 0.2      # [rad] and +- this around its heading
+match_angular_step: 0.0        # [rad] 0: the step that moves the farthest return by one cell
+match_levels: 4                # lookup tables of 1, 2, 4, 8 cells (branch and bound); 1: exhaustive
+match_min_score: 0.45          # mean hit probability of the returns needed to accept a match
+match_min_points: 20           # fewer usable returns: integrated at the odometry prediction
+match_max_range: 0.0           # [m] returns beyond are not matched; 0: all below range_max
+match_unknown_probability: 0.1 # hit probability given to cells never observed
+match_refine: true             # refine the search's pose on the bicubic-interpolated map (Ceres)
+match_refine_translation_weight: 0.1  # [1/m] pull of the refinement towards the search's pose
+match_refine_rotation_weight: 0.1     # [1/rad]
+match_refine_max_iterations: 20
+motion_min_translation: 0.1    # [m] a scan is used only after this much motion ...
+motion_min_rotation: 0.1       # [rad] ... or this much rotation ...
+motion_max_interval: 5.0       # [s] ... or this long (a standing robot integrates once per interval)
+map_to_odom_rate: 20.0         # [Hz] map -> odom on /tf (scan_matching only)
+transform_tolerance: 0.1       # [s] map -> odom is stamped this far ahead, as gmapping/amcl do
+
 # ROS side
-publish_map_to_odom: true   # we are the map source: static identity map -> odom; false: SLAM provides it
+publish_map_to_odom: true   # we are the map source: map -> odom (static identity, or the scan-matching
+                            # correction); false: a SLAM/localizer provides it (needs scan_matching false)
 map_rate: 2.0               # [Hz] /map publications (only when changed)
 scan_queue_size: 100        # scans held waiting for tf (bag playback)
 save_path: map              # default base path of ~save_map (relative to the node's working directory)

@@ -1,4 +1,5 @@
 // ROS interface of the log-odds mapper: scan + tf in, latched map out, map -> odom, ~save_map.
+// With scan_matching each scan is matched against the map first and map -> odom is the correction.
 #include <explorer_msgs/SaveMap.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <message_filters/subscriber.h>
@@ -11,8 +12,10 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -20,6 +23,7 @@
 
 #include "explorer_core/map_io.h"
 #include "explorer_mapping/log_odds_mapper.h"
+#include "explorer_mapping/matching_mapper.h"
 #include "explorer_mapping/node_params.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
@@ -41,6 +45,7 @@ public:
   ~MappingNodelet() override
   {
     timer_.stop();
+    tf_timer_.stop();
     filter_.reset();  // before the subscriber and the buffer it refers to
     scan_sub_.unsubscribe();
   }
@@ -51,8 +56,13 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     MapperParams mp;
-    readParams([&](const char* key, auto& v) { pnh.param(key, v, v); }, mp);
-    readParams([&](const char* key, auto& v) { pnh.param(key, v, v); }, params_);
+    ScanMatcherParams smp;
+    MotionFilterParams mfp;
+    auto get = [&](const char* key, auto& v) { pnh.param(key, v, v); };
+    readParams(get, mp);
+    readParams(get, smp);
+    readParams(get, mfp);
+    readParams(get, params_);
     std::string why;
     if (!params_.validate(&why))
     {
@@ -61,7 +71,16 @@ private:
     }
     try
     {
-      mapper_ = std::make_unique<LogOddsMapper>(mp);
+      if (params_.scan_matching)
+      {
+        matching_ = std::make_unique<MatchingMapper>(mp, smp, mfp);
+        mapper_ = &matching_->mapper();
+      }
+      else
+      {
+        plain_mapper_ = std::make_unique<LogOddsMapper>(mp);
+        mapper_ = plain_mapper_.get();
+      }
     }
     catch (const std::invalid_argument& e)
     {
@@ -72,7 +91,12 @@ private:
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
-    if (params_.publish_map_to_odom)
+    if (params_.scan_matching)
+    {
+      broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+      tf_timer_ = nh.createTimer(ros::Duration(1.0 / params_.map_to_odom_rate), &MappingNodelet::tfTimer, this);
+    }
+    else if (params_.publish_map_to_odom)
     {
       static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
       geometry_msgs::TransformStamped t;
@@ -100,8 +124,14 @@ private:
     const auto& g = mapper_->geometry();
     NODELET_INFO("mapping: %s map %s, laser pose from %s, %s map -> %s, publishing %s at %.1f Hz",
                  mp.grow ? "growing" : "fixed", g.describe().c_str(), pose_frame_.c_str(),
-                 params_.publish_map_to_odom ? "publishing" : "expecting", params_.odom_frame.c_str(),
-                 map_pub_.getTopic().c_str(), params_.map_rate);
+                 params_.scan_matching ? "scan matching, correcting" :
+                                         (params_.publish_map_to_odom ? "publishing identity" : "expecting"),
+                 params_.odom_frame.c_str(), map_pub_.getTopic().c_str(), params_.map_rate);
+    if (params_.scan_matching)
+      NODELET_INFO("mapping: scan matching +-%.2f m, +-%.3f rad, %d levels, min score %.2f; motion filter %.2f m, "
+                   "%.2f rad, %.1f s; map -> odom at %.1f Hz, %.2f s ahead",
+                   smp.linear_window, smp.angular_window, smp.levels, smp.min_score, mfp.min_translation,
+                   mfp.min_rotation, mfp.max_interval, params_.map_to_odom_rate, params_.transform_tolerance);
   }
 
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
@@ -134,12 +164,38 @@ private:
                               "mapping: scan stamp %.3f is older than the last one %.3f (time jumped back?); tf "
                               "keeps its newer data, so restart the mapper after a bag loop or sim restart",
                               msg->header.stamp.toSec(), last_stamp_.toSec());
-      stats = mapper_->integrate(pose, scan_);
+      if (matching_)
+      {
+        const ScanUpdate u = matching_->addScan(msg->header.stamp.toSec(), pose, scan_);
+        if (u.outcome == ScanUpdate::Outcome::kInvalid)
+        {
+          NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: dropping scan at %.3f: %s", msg->header.stamp.toSec(),
+                                u.why.c_str());
+          return;
+        }
+        if (u.outcome == ScanUpdate::Outcome::kFiltered)
+          return;
+        stats = u.stats;
+        correction_ = matching_->correction();
+        ++match_counts_[static_cast<int>(u.match.status)];
+        if (u.match.status == MatchStatus::kTooFewPoints || u.match.status == MatchStatus::kInvalidInput)
+          NODELET_WARN_THROTTLE(kWarnPeriod, "mapping: scan at %.3f not matched (%s: %s), integrated at odometry",
+                                msg->header.stamp.toSec(), toString(u.match.status), u.match.why.c_str());
+        NODELET_INFO_THROTTLE(30.0,
+                              "mapping: scan matching: %ld matched, %ld low score, %ld too few points; last score "
+                              "%.2f, map -> odom (%.3f, %.3f, %.4f)",
+                              match_counts_[0], match_counts_[1], match_counts_[2], u.match.score, correction_.x,
+                              correction_.y, correction_.yaw);
+      }
+      else
+        stats = mapper_->integrate(pose, scan_);
       last_stamp_ = msg->header.stamp;
       changed_ = true;
       if (stats.grew)
         grown = mapper_->geometry().describe();
     }
+    if (matching_)
+      publishCorrection();
     if (stats.grew)
       NODELET_INFO("mapping: map grew to %s", grown.c_str());
     if (stats.clipped)
@@ -180,6 +236,25 @@ private:
     metadata_pub_.publish(map->info);
   }
 
+  // map -> odom from the current correction, stamped ahead (transform_tolerance) as gmapping does.
+  void publishCorrection()
+  {
+    geometry_msgs::TransformStamped t;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      t.transform.translation.x = correction_.x;
+      t.transform.translation.y = correction_.y;
+      t.transform.rotation.z = std::sin(0.5 * correction_.yaw);
+      t.transform.rotation.w = std::cos(0.5 * correction_.yaw);
+    }
+    t.header.stamp = ros::Time::now() + ros::Duration(params_.transform_tolerance);
+    t.header.frame_id = params_.map_frame;
+    t.child_frame_id = params_.odom_frame;
+    broadcaster_->sendTransform(t);
+  }
+
+  void tfTimer(const ros::TimerEvent&) { publishCorrection(); }
+
   bool saveMap(explorer_msgs::SaveMap::Request& req, explorer_msgs::SaveMap::Response& res)
   {
     const std::string path = req.path.empty() ? params_.save_path : req.path;
@@ -203,8 +278,12 @@ private:
 
   MappingNodeParams params_;
   std::string pose_frame_;
-  std::mutex mutex_;  // guards mapper_, grid_, changed_, last_stamp_
-  std::unique_ptr<LogOddsMapper> mapper_;
+  std::mutex mutex_;  // guards *mapper_, grid_, changed_, last_stamp_, correction_
+  std::unique_ptr<LogOddsMapper> plain_mapper_;  // scan_matching false
+  std::unique_ptr<MatchingMapper> matching_;     // scan_matching true
+  LogOddsMapper* mapper_{nullptr};               // the map of either
+  explorer_core::Pose2D correction_;             // map <- odom (identity without scan matching)
+  long match_counts_[4]{0, 0, 0, 0};             // per MatchStatus
   explorer_core::OccupancyGrid grid_;  // last export, updated in its dirty box only
   bool changed_{false};
   ros::Time last_stamp_;
@@ -213,12 +292,14 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> filter_;
   ros::Publisher map_pub_;
   ros::Publisher metadata_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer timer_;
+  ros::Timer tf_timer_;
 };
 
 }  // namespace explorer_mapping

@@ -18,6 +18,15 @@ bool MappingNodeParams::validate(std::string* why) const
     s << "scan_queue_size " << scan_queue_size << " must be at least 1";
   else if (save_path.empty())
     s << "save_path must not be empty";
+  else if (scan_matching && !publish_map_to_odom)
+    s << "scan_matching true needs publish_map_to_odom true (the matches are the map -> odom correction; "
+         "with another source of map -> odom, turn scan_matching off)";
+  else if (!std::isfinite(map_to_odom_rate) || !(map_to_odom_rate > 0.0))
+    s << "map_to_odom_rate " << map_to_odom_rate << " must be a positive number [Hz]";
+  else if (!std::isfinite(transform_tolerance) || transform_tolerance < 0.0 ||
+           transform_tolerance * map_to_odom_rate < 1.0)
+    s << "transform_tolerance " << transform_tolerance << " must be >= 1 / map_to_odom_rate ("
+      << 1.0 / map_to_odom_rate << " s), or lookups at the latest odometry would extrapolate";
   if (why)
     *why = s.str();
   return s.str().empty();

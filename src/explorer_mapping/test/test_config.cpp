@@ -6,6 +6,8 @@
 #include <string>
 
 #include "explorer_mapping/log_odds_mapper.h"
+#include "explorer_mapping/motion_filter.h"
+#include "explorer_mapping/scan_matcher.h"
 #include "explorer_mapping/node_params.h"
 
 using explorer_mapping::MapperParams;
@@ -42,16 +44,23 @@ TEST(Config, MappingYamlLoadsAndValidates)
   ASSERT_TRUE(node.IsMap()) << path;
   MapperParams mp;
   MappingNodeParams np;
+  explorer_mapping::ScanMatcherParams sp;
+  explorer_mapping::MotionFilterParams fp;
   ASSERT_NO_THROW(loadFrom(node, mp)) << path;
   ASSERT_NO_THROW(loadFrom(node, np)) << path;
+  ASSERT_NO_THROW(loadFrom(node, sp)) << path;
+  ASSERT_NO_THROW(loadFrom(node, fp)) << path;
   std::string why;
   EXPECT_TRUE(mp.validate(&why)) << path << ": " << why;
   EXPECT_TRUE(np.validate(&why)) << path << ": " << why;
+  EXPECT_TRUE(sp.validate(&why)) << path << ": " << why;
+  EXPECT_TRUE(fp.validate(&why)) << path << ": " << why;
 
   // Every key in the file is one the loaders read (a typo would silently keep the default).
   std::set<std::string> known = keysOf(MapperParams{});
-  const std::set<std::string> node_keys = keysOf(MappingNodeParams{});
-  known.insert(node_keys.begin(), node_keys.end());
+  for (const auto& keys : {keysOf(MappingNodeParams{}), keysOf(explorer_mapping::ScanMatcherParams{}),
+                           keysOf(explorer_mapping::MotionFilterParams{})})
+    known.insert(keys.begin(), keys.end());
   for (const auto& kv : node)
     EXPECT_TRUE(known.count(kv.first.as<std::string>())) << path << ": unknown key " << kv.first.as<std::string>();
 }
@@ -71,6 +80,15 @@ TEST(Config, NodeParamsRefuseBadValues)
   p = MappingNodeParams{};
   p.odom_frame = "map";
   EXPECT_FALSE(p.validate(&why));
+  p = MappingNodeParams{};
+  p.scan_matching = true;
+  p.publish_map_to_odom = false;
+  EXPECT_FALSE(p.validate(&why));
+  EXPECT_NE(why.find("scan_matching true needs publish_map_to_odom true"), std::string::npos) << why;
+  p = MappingNodeParams{};
+  p.map_to_odom_rate = 5.0;  // one period (0.2 s) is longer than transform_tolerance 0.1 s
+  EXPECT_FALSE(p.validate(&why));
+  EXPECT_NE(why.find("transform_tolerance 0.1"), std::string::npos) << why;
 }
 
 int main(int argc, char** argv)

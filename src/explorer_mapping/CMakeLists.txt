@@ -32,8 +32,10 @@ add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 # Benchmark (not a test): scripts/bench.d/mapper runs it.
 add_executable(bench_mapper src/bench_mapper.cpp)
 target_link_libraries(bench_mapper ${PROJECT_NAME})
+add_executable(bench_scan_matcher src/bench_scan_matcher.cpp)
+target_link_libraries(bench_scan_matcher ${PROJECT_NAME})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet bench_mapper
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet bench_mapper bench_scan_matcher
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -62,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test_bag_mapping PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
   target_link_libraries(${PROJECT_NAME}_test_bag_mapping ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_bag_mapping ${PROJECT_NAME}_nodelet)
+  add_rostest(test/bag_mapping_matching.test DEPENDENCIES ${PROJECT_NAME}_test_bag_mapping)
   # Scripted drive: needs explorer_sim (simulator nodelet, waypoint_driver.py) and maps/office*.yaml.
   add_rostest_gtest(${PROJECT_NAME}_test_office_drive test/office_drive.test test/test_office_drive.cpp)
   target_link_libraries(${PROJECT_NAME}_test_office_drive ${catkin_LIBRARIES})

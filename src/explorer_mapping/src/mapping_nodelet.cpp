@@ -240,14 +240,20 @@ private:
   void publishCorrection()
   {
     geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now() + ros::Duration(params_.transform_tolerance);
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      // The timer and a scan in the same instant of sim time would repeat a stamp (TF_REPEATED_DATA).
+      if (t.header.stamp + ros::Duration(1.0) < last_tf_stamp_)
+        last_tf_stamp_ = ros::Time();  // the clock went back (bag loop, restarted simulator)
+      if (t.header.stamp <= last_tf_stamp_)
+        return;
+      last_tf_stamp_ = t.header.stamp;
       t.transform.translation.x = correction_.x;
       t.transform.translation.y = correction_.y;
       t.transform.rotation.z = std::sin(0.5 * correction_.yaw);
       t.transform.rotation.w = std::cos(0.5 * correction_.yaw);
     }
-    t.header.stamp = ros::Time::now() + ros::Duration(params_.transform_tolerance);
     t.header.frame_id = params_.map_frame;
     t.child_frame_id = params_.odom_frame;
     broadcaster_->sendTransform(t);
@@ -278,7 +284,7 @@ private:
 
   MappingNodeParams params_;
   std::string pose_frame_;
-  std::mutex mutex_;  // guards *mapper_, grid_, changed_, last_stamp_, correction_
+  std::mutex mutex_;  // guards *mapper_, grid_, changed_, last_stamp_, correction_, last_tf_stamp_
   std::unique_ptr<LogOddsMapper> plain_mapper_;  // scan_matching false
   std::unique_ptr<MatchingMapper> matching_;     // scan_matching true
   LogOddsMapper* mapper_{nullptr};               // the map of either
@@ -287,6 +293,7 @@ private:
   explorer_core::OccupancyGrid grid_;  // last export, updated in its dirty box only
   bool changed_{false};
   ros::Time last_stamp_;
+  ros::Time last_tf_stamp_;  // of the last map -> odom sent
   RangeScan scan_;  // scratch, used by the scan callback only (the filter delivers one at a time)
 
   std::unique_ptr<tf2_ros::Buffer> tf_;

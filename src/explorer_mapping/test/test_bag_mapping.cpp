@@ -1,12 +1,15 @@
 // rostest: a bag generated from a known room (make_room_bag.py) is played with `rosbag play --clock`
 // into the mapping nodelet (use_sim_time). The published /map and the map saved by ~save_map must
 // agree with the room, map -> odom must be published, and the malformed scan in the bag must not
-// stop the mapper.
+// stop the mapper. With the private parameter ~scan_matching (bag_mapping_matching.test) the mapper
+// matches scans and map -> odom must come on /tf (not /tf_static), near identity (the bag's odometry
+// is exact); without it, a static identity on /tf_static and nothing on /tf.
 #include <explorer_msgs/SaveMap.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/MapMetaData.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -86,6 +89,18 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
     std::lock_guard<std::mutex> lock(mutex);
     metadata = m;
   });
+  bool scan_matching = false;
+  ros::NodeHandle("~").param("scan_matching", scan_matching, scan_matching);
+  int map_odom_dynamic = 0, map_odom_static = 0;
+  auto countMapOdom = [&](const tf2_msgs::TFMessage::ConstPtr& m, int& n) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& t : m->transforms)
+      n += t.header.frame_id == "map" && t.child_frame_id == "odom";
+  };
+  ros::Subscriber tf_sub = nh.subscribe<tf2_msgs::TFMessage>(
+      "/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& m) { countMapOdom(m, map_odom_dynamic); });
+  ros::Subscriber tf_static_sub = nh.subscribe<tf2_msgs::TFMessage>(
+      "/tf_static", 10, [&](const tf2_msgs::TFMessage::ConstPtr& m) { countMapOdom(m, map_odom_static); });
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
   ros::AsyncSpinner spinner(2);
@@ -124,15 +139,32 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
   EXPECT_NEAR(kx, std::round(kx), 1e-6);
   expectAgrees(grid, truth.grid, "/map");
 
-  // map -> odom identity, as the map source.
-  // (Waits in wall time: the bag's clock has stopped.)
+  // map -> odom, as the map source. (Waits in wall time: the bag's clock has stopped.)
   const ros::WallTime tf_deadline = ros::WallTime::now() + ros::WallDuration(5.0);
   while (!tf.canTransform("map", "odom", ros::Time(0)) && ros::WallTime::now() < tf_deadline)
     ros::WallDuration(0.05).sleep();
   geometry_msgs::TransformStamped t;
   ASSERT_NO_THROW(t = tf.lookupTransform("map", "odom", ros::Time(0)));
-  EXPECT_NEAR(t.transform.translation.x, 0.0, 1e-9);
-  EXPECT_NEAR(t.transform.rotation.w, 1.0, 1e-9);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (scan_matching)
+    {
+      // The correction, on /tf, many times over the 30 s bag (timer at map_to_odom_rate + one per scan).
+      EXPECT_GT(map_odom_dynamic, 100);
+      EXPECT_EQ(map_odom_static, 0);
+      EXPECT_GT(t.header.stamp.toSec(), kBagStart + 0.8 * kBagDuration);
+      EXPECT_LT(std::hypot(t.transform.translation.x, t.transform.translation.y), 0.05);
+      EXPECT_LT(std::abs(2.0 * std::asin(t.transform.rotation.z)), 0.02);
+    }
+    else
+    {
+      // Exactly as before scan matching existed: a static identity.
+      EXPECT_EQ(map_odom_dynamic, 0);
+      EXPECT_GE(map_odom_static, 1);
+      EXPECT_NEAR(t.transform.translation.x, 0.0, 1e-9);
+      EXPECT_NEAR(t.transform.rotation.w, 1.0, 1e-9);
+    }
+  }
 
   // ~save_map: map_server files holding everything integrated, up to the last scan.
   explorer_msgs::SaveMap srv;

@@ -20,6 +20,7 @@
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_footprint" doc="the bag's robot base frame"/>
   <arg name="map_to_odom" default="true" doc="false: the bag carries map -> odom (a localizer's)"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching (true needs map_to_odom true); empty: mapping.yaml's"/>
   <arg name="urdf" default="false" doc="true: our URDF's frames (base_footprint -> laser) for a bag without them"/>
   <arg name="exit_at_end" default="false" doc="true: the launch ends when the bag has been played"/>
   <arg name="extra_topics" default="" doc="more of the bag's topics to play, space-separated"/>
@@ -53,6 +54,7 @@
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="publish_map_to_odom" value="$(arg map_to_odom)"/>
+    <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
   </node>
 

@@ -11,6 +11,8 @@
   <arg name="speed" default="10.0" doc="sim seconds per wall second (0: as fast as possible)"/>
   <arg name="results_dir" default="/tmp/explorer_results"/>
   <arg name="rviz" default="false"/>
+  <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
@@ -30,6 +32,7 @@
     <param name="start_yaw" value="$(arg yaw)"/>
     <param name="speed_factor" value="$(arg speed)"/>
     <param name="publish_static_tf" value="false"/>
+    <rosparam if="$(eval odom_noise != '')" command="load" file="$(arg odom_noise)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="mapping" args="load explorer_mapping/MappingNodelet manager"
@@ -37,6 +40,7 @@
     <rosparam command="load" file="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
     <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
+    <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
   </node>
 
   <node pkg="explorer_sim" type="waypoint_driver.py" name="driver" output="screen">

@@ -55,6 +55,8 @@ def main():
     ap.add_argument("--odom-noise", default="", help="YAML of odometry error loaded over sim.yaml")
     ap.add_argument("--scan-matching", default="", choices=["", "true", "false"],
                     help="override mapping.yaml's scan_matching")
+    ap.add_argument("--launch-arg", action="append", default=[], metavar="NAME:=VALUE",
+                    help="more arguments for scripted_mapping.launch (e.g. config_dir:=DIR)")
     a = ap.parse_args()
     route = yaml.safe_load(open(a.route))["waypoints"]
     x, y = route[0][0], route[0][1]
@@ -64,7 +66,8 @@ def main():
     launch, log = start_launch(a.port, "scripted_mapping.launch",
                                ["world:=" + a.world, "route:=" + a.route, "results_dir:=" + a.results,
                                 "x:=%s" % x, "y:=%s" % y, "speed:=" + a.speed,
-                                "odom_noise:=" + a.odom_noise, "scan_matching:=" + a.scan_matching], a.results)
+                                "odom_noise:=" + a.odom_noise, "scan_matching:=" + a.scan_matching]
+                               + a.launch_arg, a.results)
     status = 1
     try:
         if not join_ros(launch, log):

@@ -18,6 +18,7 @@
   <arg name="kobuki_port" default="" doc="Kobuki serial device; empty: config/kobuki.yaml (/dev/kobuki)"/>
   <arg name="slam" default="false" doc="true: an external SLAM publishes /map and map -> odom"/>
   <arg name="rviz" default="false"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
@@ -59,6 +60,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="use_mapping" value="$(eval not slam)"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
+    <arg name="scan_matching" value="$(arg scan_matching)"/>
     <arg name="end_on_done" value="$(arg end_on_done)"/>
   </include>
 

@@ -13,6 +13,8 @@
   <arg name="y" default="8.0"/>
   <arg name="yaw" default="0.0"/>
   <arg name="rviz" default="false"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
+  <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="speed" default="5.0" doc="sim seconds per wall second (0: as fast as possible)"/>
   <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
@@ -43,6 +45,7 @@
     <param name="speed_factor" value="$(arg speed)"/>
     <param name="publish_static_tf" value="false"/>
     <param name="seed" value="$(arg seed)"/>
+    <rosparam if="$(eval odom_noise != '')" command="load" file="$(arg odom_noise)"/>
   </node>
 
   <include file="$(find explorer_bringup)/launch/include/stack.launch">
@@ -55,6 +58,7 @@
     <arg name="contact_count" value="/sim/contact_count"/>
     <arg name="end_on_done" value="$(arg end_on_done)"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
+    <arg name="scan_matching" value="$(arg scan_matching)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>

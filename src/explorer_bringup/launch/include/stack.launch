@@ -12,12 +12,14 @@
   <arg name="contact_count" default="contact_count"/>
   <arg name="end_on_done" default="true" doc="the launch ends once the results are plotted"/>
   <arg name="return_to_start" default="false"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
 
   <node if="$(arg use_mapping)" pkg="nodelet" type="nodelet" name="mapping"
         args="load explorer_mapping/MappingNodelet manager" output="screen" required="true">
     <rosparam command="load" file="$(arg robot_profile)"/>
     <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
+    <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="frontiers" args="load explorer_frontiers/FrontierNodelet manager"

@@ -60,6 +60,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE
     SIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/sim.yaml"
+    ODOM_KOBUKI_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/sim_odom_kobuki.yaml"
     PROFILE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/turtlebot2_kobuki.yaml")
 
   find_package(rostest REQUIRED)

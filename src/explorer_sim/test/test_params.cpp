@@ -44,6 +44,23 @@ TEST(Params, ShippedConfigsLoadAndValidate)
   EXPECT_EQ(p.robot_radius, 0.177);
 }
 
+// The Kobuki odometry error overlay (loaded over sim.yaml by scripted_mapping/explore_sim
+// odom_noise:=...): only odometry keys, all known, valid on top of sim.yaml; sim.yaml stays perfect.
+TEST(Params, KobukiOdometryOverlayLoadsOverSimYaml)
+{
+  SimulatorParams p;
+  loadYaml(SIM_CONFIG, p);
+  EXPECT_EQ(p.odom_yaw_drift, 0.0);
+  EXPECT_EQ(p.odom_linear_scale_error, 0.0);
+  const auto unknown = loadYaml(ODOM_KOBUKI_CONFIG, p);
+  EXPECT_TRUE(unknown.empty()) << "unknown key in sim_odom_kobuki.yaml: " << *unknown.begin();
+  EXPECT_EQ(p.validate(), "");
+  EXPECT_EQ(p.odom_yaw_drift, 0.02);
+  EXPECT_EQ(p.odom_linear_scale_error, 0.02);
+  EXPECT_GT(p.odom_linear_noise, 0.0);
+  EXPECT_GT(p.odom_angular_noise, 0.0);
+}
+
 TEST(Params, BadValuesAreNamed)
 {
   SimulatorParams p;

@@ -453,8 +453,11 @@ private:
       NODELET_INFO("explorer: %s -> %s", toString(before), toString(loop_->state()));
     if (cmd.finished)
     {
-      NODELET_INFO("explorer: finished: %s (%u goals, %u failures)", toString(loop_->outcome()), loop_->goalsSent(),
-                   loop_->failures());
+      NODELET_INFO("explorer: finished: %s (%u goals, %u failures); frontiers left: %zu exhausted (seen from their "
+                   "viewpoint), %zu showing less than %.2f m2, %zu unreachable, %zu blacklisted",
+                   toString(loop_->outcome()), loop_->goalsSent(), loop_->failures(), loop_->exhaustedFrontiers(),
+                   loop_->unproductiveFrontiers(), loop_params_.min_frontier_gain, in.unreachable_frontiers,
+                   in.blacklisted_frontiers);
       if (return_to_start_ && loop_->state() == LoopState::kComplete)
       {
         sendGoal(start_pose_);

@@ -18,9 +18,12 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: links explorer_core only.
-add_library(${PROJECT_NAME} src/log_odds_mapper.cpp src/node_params.cpp)
-target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES})
+find_package(Ceres REQUIRED)
+
+# ROS-free core: links explorer_core and Ceres (the scan matcher's refinement).
+add_library(${PROJECT_NAME} src/log_odds_mapper.cpp src/scan_matcher.cpp src/ceres_refinement.cpp
+  src/motion_filter.cpp src/matching_mapper.cpp src/node_params.cpp)
+target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES} Ceres::ceres)
 
 add_library(${PROJECT_NAME}_nodelet src/mapping_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
@@ -29,8 +32,10 @@ add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 # Benchmark (not a test): scripts/bench.d/mapper runs it.
 add_executable(bench_mapper src/bench_mapper.cpp)
 target_link_libraries(bench_mapper ${PROJECT_NAME})
+add_executable(bench_scan_matcher src/bench_scan_matcher.cpp)
+target_link_libraries(bench_scan_matcher ${PROJECT_NAME})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet bench_mapper
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet bench_mapper bench_scan_matcher
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -45,6 +50,8 @@ if(CATKIN_ENABLE_TESTING)
   # Target names carry the package name: plain test_* names clash across packages in one workspace.
   catkin_add_gtest(${PROJECT_NAME}_test_log_odds_mapper test/test_log_odds_mapper.cpp)
   target_link_libraries(${PROJECT_NAME}_test_log_odds_mapper ${PROJECT_NAME})
+  catkin_add_gtest(${PROJECT_NAME}_test_scan_matcher test/test_scan_matcher.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_scan_matcher ${PROJECT_NAME})
   catkin_add_gtest(${PROJECT_NAME}_test_config test/test_config.cpp)
   target_compile_definitions(${PROJECT_NAME}_test_config PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_link_libraries(${PROJECT_NAME}_test_config ${PROJECT_NAME} yaml-cpp)
@@ -57,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test_bag_mapping PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
   target_link_libraries(${PROJECT_NAME}_test_bag_mapping ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_bag_mapping ${PROJECT_NAME}_nodelet)
+  add_rostest(test/bag_mapping_matching.test DEPENDENCIES ${PROJECT_NAME}_test_bag_mapping)
   # Scripted drive: needs explorer_sim (simulator nodelet, waypoint_driver.py) and maps/office*.yaml.
   add_rostest_gtest(${PROJECT_NAME}_test_office_drive test/office_drive.test test/test_office_drive.cpp)
   target_link_libraries(${PROJECT_NAME}_test_office_drive ${catkin_LIBRARIES})

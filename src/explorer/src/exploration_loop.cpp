@@ -286,7 +286,7 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   unreachable_wait_until_ = -1.0;
   goal_ = best->viewpoint;
   goal_cost_ = best->cost;
-  best_distance_ = in.pose ? distance(*in.pose, *goal_) : std::numeric_limits<double>::infinity();
+  best_distance_ = in.pose ? goalDistance(in) : std::numeric_limits<double>::infinity();
   // A place chosen before keeps the closest approach it had: coming back to it is no progress
   // until the robot gets closer than it ever was.
   for (const auto& v : visited_)
@@ -331,6 +331,22 @@ LoopCommand ExplorationLoop::failGoal(const LoopInputs& in, Outcome why, LoopCom
   return selectGoal(in, cmd);
 }
 
+double ExplorationLoop::goalDistance(const LoopInputs& in) const
+{
+  // The path distance of the goal's frontier when the frontier node knows it: driving round a
+  // wall towards a goal is progress although the straight-line distance grows.
+  // Without it (a frontier node that does not say), straight; when the goal's frontier is not
+  // in this message at all, no approach is measured (the two lengths are not compared).
+  if (in.frontiers)
+  {
+    for (const auto& f : *in.frontiers)
+      if (distance(f.viewpoint, *goal_) <= params_.frontier_match_radius)
+        return f.path_distance >= 0.0 ? f.path_distance : distance(*in.pose, *goal_);
+    return std::numeric_limits<double>::infinity();
+  }
+  return distance(*in.pose, *goal_);
+}
+
 bool ExplorationLoop::progressed(const LoopInputs& in)
 {
   bool gained = false;
@@ -346,7 +362,7 @@ bool ExplorationLoop::progressed(const LoopInputs& in)
   }
   if (goal_ && in.pose)
   {
-    const double d = distance(*in.pose, *goal_);
+    const double d = goalDistance(in);
     if (d < best_distance_ - params_.min_progress)
     {
       best_distance_ = d;

@@ -217,7 +217,7 @@ private:
         ++unreachable_frontiers_;
       if (!f.reachable || f.blacklisted)
         continue;
-      goals.push_back(FrontierGoal{vp, f.cost, gain_area});
+      goals.push_back(FrontierGoal{vp, f.cost, gain_area, f.path_distance});
     }
     frontiers_ = std::move(goals);
     frontiers_count_ = static_cast<unsigned>(frontiers_->size());

@@ -183,6 +183,30 @@ TEST(ExplorationLoop, UnreachableFrontiersGetAFreshLookAndAnEscapeBeforeCompleti
   EXPECT_NE(why.find("unreachable_retries"), std::string::npos) << why;
 }
 
+TEST(ExplorationLoop, DrivingRoundAWallTowardsTheGoalIsProgress)
+{
+  // The goal lies 3 m away behind a wall; the path round it first leads away. The straight-line
+  // distance grows for 40 s while the frontier node's path distance shrinks: progress, no failure.
+  LoopParams p;
+  ExplorationLoop loop{p};
+  FrontierGoal a = kA;
+  a.path_distance = 12.0;
+  loop.step(ready(0.0, {a}));
+  for (int k = 1; k <= 40; ++k)
+  {
+    a.path_distance = 12.0 - 0.25 * k;
+    const LoopCommand cmd = loop.step(ready(k, {a}, GoalStatus::kActive, Pose2D{-0.2 * k, 0, 0}));
+    ASSERT_TRUE(cmd.blacklist.empty()) << "at " << k << " s";
+    ASSERT_FALSE(cmd.escape) << "at " << k << " s";
+  }
+  EXPECT_EQ(loop.failures(), 0u);
+  // Standing still, the path distance stays: no progress, the goal is given up in time.
+  bool failed = false;
+  for (int k = 41; k <= 41 + static_cast<int>(p.progress_timeout) + 2 && !failed; ++k)
+    failed = !loop.step(ready(k, {a}, GoalStatus::kActive, Pose2D{-8, 0, 0})).blacklist.empty();
+  EXPECT_TRUE(failed);
+}
+
 TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
 {
   LoopParams p;

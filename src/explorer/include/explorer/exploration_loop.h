@@ -52,6 +52,9 @@ struct FrontierGoal
   /// [m^2] unknown area the sensor would see from the viewpoint (the frontier node's ray-cast
   /// information gain); < 0: not known (always worth a visit).
   double gain_area{-1.0};
+  /// [m] grid path length from the robot (the frontier node's wavefront); < 0: not known. The
+  /// approach to the goal is measured with it: a path round a wall first leads away from the goal.
+  double path_distance{-1.0};
 };
 
 /// What the navigation (planner + controller) says about the current goal.
@@ -221,6 +224,8 @@ private:
   /// The best frontier the loop itself would take (not exhausted, not blacklisted), or null.
   const FrontierGoal* bestEligible(const std::vector<FrontierGoal>& frontiers, double now) const;
   /// Progress towards the goal or in known area since the last step; updates the records.
+  /// [m] from the robot to the goal: the goal frontier's path distance, else straight.
+  double goalDistance(const LoopInputs& in) const;
   bool progressed(const LoopInputs& in);
   void rememberBestDistance();
   void finish(LoopState s, Outcome o, LoopCommand& cmd);

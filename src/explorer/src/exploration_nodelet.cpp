@@ -205,8 +205,11 @@ private:
         continue;
       all_frontiers_.push_back(vp);
       // The gain is counted in cells of the map the frontier node saw; ours has the same resolution.
-      const double gain_area =
-          have_map_ ? f.information_gain * map_.geometry.resolution * map_.geometry.resolution : -1.0;
+      // (The frontier node computes the gain of reachable frontiers only: an unreachable one's is
+      // unknown, not zero.)
+      const double gain_area = have_map_ && f.reachable
+                                   ? f.information_gain * map_.geometry.resolution * map_.geometry.resolution
+                                   : -1.0;
       const bool worth_it = !(loop_params_.min_frontier_gain > 0.0 && gain_area >= 0.0 &&
                               gain_area < loop_params_.min_frontier_gain);
       // A blacklisted frontier counts as such whether reachable from here or not (it was a goal,

@@ -49,6 +49,9 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/fake_robot.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# libFuzzer harness of the path tracker and the controller (only with -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_path_tracker fuzz/fuzz_path_tracker.cpp ${PROJECT_NAME}_core)
+
 if(CATKIN_ENABLE_TESTING)
   find_package(yaml-cpp REQUIRED)
   find_package(rostest REQUIRED)

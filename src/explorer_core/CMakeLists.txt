@@ -17,7 +17,9 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
   DEPENDS OpenCV
+  CFG_EXTRAS explorer_fuzz.cmake
 )
+include(cmake/explorer_fuzz.cmake)
 
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
@@ -44,7 +46,11 @@ install(TARGETS ${PROJECT_NAME}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS seeable_area RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  PATTERN fuzz_input.h EXCLUDE)
+
+# libFuzzer harness of the map loader (only with -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_map_load fuzz/fuzz_map_load.cpp ${PROJECT_NAME})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t grid grid_search ray_casting distance_ray_caster inflation map_io bit_rows)

@@ -47,6 +47,9 @@ install(TARGETS bench_frontiers RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINA
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# libFuzzer harness of the frontier pipeline (only with -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_frontiers fuzz/fuzz_frontiers.cpp ${PROJECT_NAME})
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(t detector incremental selection params)

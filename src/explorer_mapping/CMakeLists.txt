@@ -39,6 +39,9 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# libFuzzer harness of scan integration (only with -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_scan_integration fuzz/fuzz_scan_integration.cpp ${PROJECT_NAME})
+
 if(CATKIN_ENABLE_TESTING)
   find_package(yaml-cpp REQUIRED)
   find_package(rostest REQUIRED)

@@ -53,6 +53,10 @@ install(TARGETS planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATI
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# libFuzzer harness of the validity checker, Dubins sampling and a short query (only with
+# -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_planner fuzz/fuzz_planner.cpp ${PROJECT_NAME}_core)
+
 if(CATKIN_ENABLE_TESTING)
   foreach(t planner params snapshot navigation_session)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)

@@ -27,6 +27,9 @@ install(TARGETS ${PROJECT_NAME}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
+# libFuzzer harness of the OccupancyGrid conversion (only with -DEXPLORER_FUZZ=ON and clang).
+explorer_add_fuzzer(fuzz_grid_conversion fuzz/fuzz_grid_conversion.cpp ${PROJECT_NAME})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_conversions test/test_conversions.cpp)
   target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME})

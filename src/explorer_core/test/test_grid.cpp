@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "explorer_core/grid.h"
 
 using explorer_core::Cell;
@@ -53,6 +56,28 @@ TEST(GridGeometry, WorldToCellAndBack)
   for (int x = 0; x < g.width; ++x)
     for (int y = 0; y < g.height; ++y)
       EXPECT_EQ(g.worldToCell(g.cellCenterX(x), g.cellCenterY(y)), (Cell{x, y}));
+}
+
+// Found by fuzz_grid_conversion, fuzz_frontiers and fuzz_planner: a point too far for an int cell
+// index (a robot pose of 1e20 m, or any point on an OccupancyGrid whose resolution is a float
+// denormal, which fromRos accepts as positive) was cast from double to int: undefined behaviour,
+// and on x86 INT_MIN, i.e. a cell on the wrong side of the grid.
+TEST(GridGeometry, FarAndNonFinitePointsSaturate)
+{
+  const GridGeometry g = makeGeometry();
+  constexpr int kMax = std::numeric_limits<int>::max();
+  constexpr int kMin = std::numeric_limits<int>::min();
+  EXPECT_EQ(g.worldToCell(1e20, 3.0).x, kMax);
+  EXPECT_EQ(g.worldToCell(1e20, 3.0).y, 2);
+  EXPECT_EQ(g.worldToCell(3.0, -1e20).y, kMin);
+  EXPECT_EQ(g.worldToCell(std::nan(""), 3.0).x, kMin);
+  EXPECT_FALSE(g.containsWorld(1e20, 3.0));
+  EXPECT_FALSE(g.containsWorld(-1e300, 3.0));
+  GridGeometry tiny = g;
+  tiny.resolution = 1e-45;
+  EXPECT_EQ(tiny.worldToCell(0.0, 2.0).x, kMax);
+  EXPECT_EQ(tiny.worldToCell(0.0, 2.0).y, 0);
+  EXPECT_FALSE(tiny.containsWorld(0.0, 3.0));
 }
 
 TEST(GridGeometry, BoundsAndIndex)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,11 +48,23 @@ struct GridGeometry
                 static_cast<int>(idx / static_cast<std::size_t>(width))};
   }
 
-  /// Cell containing the world point (x, y) [m]; may lie outside the grid (check contains()).
+  /// Cell containing the world point (x, y) [m]; may lie outside the grid (check contains()). A
+  /// point more than INT_MAX cells away gets INT_MAX or INT_MIN (a cell beyond that side), NaN
+  /// gets INT_MIN: never in the grid.
   Cell worldToCell(double x, double y) const
   {
-    return Cell{static_cast<int>(std::floor((x - origin_x) / resolution)),
-                static_cast<int>(std::floor((y - origin_y) / resolution))};
+    return Cell{floorToCell((x - origin_x) / resolution), floorToCell((y - origin_y) / resolution)};
+  }
+  /// floor(g) as an int, saturated (a double beyond the int range must not be cast: that is
+  /// undefined behaviour, and x86 turns it into INT_MIN, the wrong side).
+  static int floorToCell(double g)
+  {
+    const double f = std::floor(g);
+    if (!(f > static_cast<double>(std::numeric_limits<int>::min())))
+      return std::numeric_limits<int>::min();  // also NaN
+    if (f >= static_cast<double>(std::numeric_limits<int>::max()))
+      return std::numeric_limits<int>::max();
+    return static_cast<int>(f);
   }
   /// Continuous grid coordinates [cells] of a world point: cell (i, j) spans [i, i+1) x [j, j+1).
   double worldToGridX(double x) const { return (x - origin_x) / resolution; }

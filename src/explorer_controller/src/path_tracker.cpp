@@ -127,6 +127,8 @@ Point2 PathTracker::pointAt(double s) const
 {
   if (empty())
     return points_.empty() ? Point2{} : points_[0];
+  if (std::isnan(s))  // no arc length; upper_bound would give the end and i + 1 past it
+    return points_[0];
   std::size_t i;
   if (s <= 0.0)
     i = 0;

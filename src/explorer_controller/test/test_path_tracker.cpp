@@ -132,3 +132,17 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// Found by fuzz_path_tracker: upper_bound of a NaN arc length is end(), so pointAt(NaN) read one
+// element past both vectors (ASan: heap-buffer-overflow) and returned NaN.
+TEST(PathTracker, PointAtNaNIsTheFirstPoint)
+{
+  PathTracker t;
+  ASSERT_TRUE(t.setPath(lShape(), Pose2D{}, nullptr));
+  const Point2 p = t.pointAt(std::nan(""));
+  EXPECT_EQ(p.x, 0.0);
+  EXPECT_EQ(p.y, 0.0);
+  // The ends still extrapolate.
+  EXPECT_NEAR(t.pointAt(-1.0).x, -1.0, 1e-12);
+  EXPECT_NEAR(t.pointAt(5.0).y, 3.0, 1e-12);
+}

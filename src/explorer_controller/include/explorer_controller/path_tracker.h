@@ -52,7 +52,8 @@ public:
   /// Projects (x, y) onto the path ahead of the current progress and advances the progress.
   PathProjection update(double x, double y, double search_distance);
 
-  /// Point at arc length s [m]; s beyond the ends is extrapolated along the first/last segment.
+  /// Point at arc length s [m]; s beyond the ends is extrapolated along the first/last segment; NaN
+  /// gives the first point.
   Point2 pointAt(double s) const;
 
   /**

@@ -175,7 +175,8 @@ struct DubinsTool
 /// (or proved valid).
 int segmentSteps(double length, double spacing)
 {
-  return std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+  // Saturated before the cast: a double beyond the int range must not be converted (UB).
+  return std::max(1, static_cast<int>(std::min(std::ceil(length / spacing - 1e-9), 1e9)));
 }
 
 /**
@@ -650,10 +651,11 @@ double dubinsDistanceToPoint(const Pose2D& a, double bx, double by, double r)
 
 std::vector<Pose2D> sampleDubins(const Pose2D& a, const Pose2D& b, double r, double spacing)
 {
+  constexpr double kMaxSamples = 1e7;
   DubinsTool tool(r);
   std::vector<Pose2D> out;
   const double length = tool.distance(a, b);
-  if (!(length > 1e-9))
+  if (!(length > 1e-9) || !(length / spacing <= kMaxSamples))
     return out;
   const int n = segmentSteps(length, spacing);
   toState(a, tool.a);

@@ -153,6 +153,15 @@ TEST(DubinsMath, EveryCurveArrivesAndIsNoShorterThanTheChord)
   }
 }
 
+// Found by fuzz_planner: for poses 1e17 m apart, length / spacing was cast to int (undefined
+// behaviour; on x86 a single pose came back as if the curve were sampled).
+TEST(DubinsMath, SamplingRefusesCurvesTooLongToSample)
+{
+  EXPECT_TRUE(sampleDubins(Pose2D{0, 0, 0}, Pose2D{1e17, 0, 0}, 0.2, 0.1).empty());
+  EXPECT_TRUE(sampleDubins(Pose2D{0, 0, 0}, Pose2D{std::nan(""), 0, 0}, 0.2, 0.1).empty());
+  EXPECT_EQ(sampleDubins(Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, 0.2, 0.1).size(), 10u);
+}
+
 TEST(DubinsPlanner, FreeSpaceMatchesAnalyticDubinsDistance)
 {
   OccupancyGrid grid = emptyGrid(8, 6);

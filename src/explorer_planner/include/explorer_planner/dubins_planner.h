@@ -99,7 +99,8 @@ double dubinsDistance(const explorer_core::Pose2D& a, const explorer_core::Pose2
 /// Shortest forward Dubins distance [m] from a to the position of b with any final heading
 /// (minimum over 360 headings, so within 2*pi*r/360 of the exact value from above).
 double dubinsDistanceToPoint(const explorer_core::Pose2D& a, double bx, double by, double r);
-/// Poses every `spacing` [m] along the Dubins curve a->b, a included, b excluded.
+/// Poses every `spacing` [m] along the Dubins curve a->b, a included, b excluded; empty when the
+/// poses are not finite or the curve would take more than 10^7 samples.
 std::vector<explorer_core::Pose2D> sampleDubins(const explorer_core::Pose2D& a, const explorer_core::Pose2D& b,
                                                 double r, double spacing);
 

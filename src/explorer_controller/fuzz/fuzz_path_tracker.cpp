@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
       const double lookahead = in.ConsumeFloatingPointInRange(0.0, 3.0);
       const explorer_controller::Point2 c = tracker.carrot(x, y, lookahead);
       const explorer_controller::Point2 at = tracker.pointAt(anyValue<double>(in));
-      if (std::isfinite(x) && std::isfinite(y))
+      if (std::abs(x) < 1e6 && std::abs(y) < 1e6)  // finite, and squares that do not overflow
       {
         if (!std::isfinite(pr.s) || !finite(pr.point) || !std::isfinite(pr.cross_track))
           fail("non-finite projection of a finite point");

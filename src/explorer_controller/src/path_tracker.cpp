@@ -8,6 +8,7 @@ namespace explorer_controller
 namespace
 {
 constexpr double kMergeDistance = 1e-3;
+constexpr double kMaxCoordinate = 1e6;  // [m] poses beyond are refused
 
 // Smallest t >= t_min in [0, 1] at which a + t (b - a) lies at distance r from c, or -1.
 double circleExit(const Point2& a, const Point2& b, const Point2& c, double r, double t_min)
@@ -45,6 +46,14 @@ bool PathTracker::setPath(const std::vector<explorer_core::Pose2D>& poses, const
                std::to_string(poses[i].y) + ", " + std::to_string(poses[i].yaw) + ")";
       return false;
     }
+    // Squared distances of such coordinates overflow to inf, and the projection becomes NaN.
+    if (std::abs(poses[i].x) > kMaxCoordinate || std::abs(poses[i].y) > kMaxCoordinate)
+    {
+      if (why)
+        *why = "path pose " + std::to_string(i) + " at (" + std::to_string(poses[i].x) + ", " +
+               std::to_string(poses[i].y) + ") is more than 1000 km from the frame's origin";
+      return false;
+    }
     const Point2 p{poses[i].x, poses[i].y};
     if (points_.empty() || std::hypot(p.x - points_.back().x, p.y - points_.back().y) >= kMergeDistance)
       points_.push_back(p);
@@ -52,10 +61,10 @@ bool PathTracker::setPath(const std::vector<explorer_core::Pose2D>& poses, const
   goal_ = poses.back();
   if (points_.size() == 1)
   {
-    if (!explorer_core::isFinite(start))
+    if (!explorer_core::isFinite(start) || std::abs(start.x) > kMaxCoordinate || std::abs(start.y) > kMaxCoordinate)
     {
       if (why)
-        *why = "one-pose path needs a finite start pose";
+        *why = "one-pose path needs a finite start pose within 1000 km of the origin";
       clear();
       return false;
     }

@@ -146,3 +146,15 @@ TEST(PathTracker, PointAtNaNIsTheFirstPoint)
   EXPECT_NEAR(t.pointAt(-1.0).x, -1.0, 1e-12);
   EXPECT_NEAR(t.pointAt(5.0).y, 3.0, 1e-12);
 }
+
+// Found by fuzz_path_tracker: finite but absurd coordinates (1e300 m) were accepted, and squared
+// distances overflowed, so that a finite robot position got a NaN projection.
+TEST(PathTracker, RefusesPosesFarFromTheOrigin)
+{
+  PathTracker t;
+  std::string why;
+  EXPECT_FALSE(t.setPath({Pose2D{0, 0, 0}, Pose2D{1e300, 0, 0}}, Pose2D{}, &why));
+  EXPECT_NE(why.find("pose 1"), std::string::npos) << why;
+  EXPECT_TRUE(t.empty());
+  EXPECT_TRUE(t.setPath({Pose2D{0, 0, 0}, Pose2D{9e5, 0, 0}}, Pose2D{}, &why)) << why;
+}

@@ -37,7 +37,8 @@ public:
   /**
    * Replaces the path and resets progress. Consecutive poses closer than 1 mm are merged; a path
    * whose poses all coincide becomes a single pose. A single pose is tracked as the straight
-   * segment from `start` to it. Refuses (false, with `why`) an empty path or a non-finite pose.
+   * segment from `start` to it. Refuses (false, with `why`) an empty path, a non-finite pose or
+   * one more than 1000 km (1e6 m) from the origin.
    */
   bool setPath(const std::vector<explorer_core::Pose2D>& poses, const explorer_core::Pose2D& start, std::string* why);
   void clear();

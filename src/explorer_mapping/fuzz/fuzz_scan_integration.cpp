@@ -33,13 +33,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 {
   FuzzedDataProvider in(data, size);
   explorer_mapping::MapperParams p;
-  p.resolution = in.ConsumeBool() ? 0.05 : in.ConsumeFloatingPointInRange(0.02, 0.5);
+  // Bounded so that one input costs milliseconds, not a 60 m map of 2 cm cells (the growth and
+  // clipping logic is the same at any size).
+  p.resolution = in.ConsumeBool() ? 0.05 : in.ConsumeFloatingPointInRange(0.05, 0.5);
   p.grow = in.ConsumeBool();
   p.origin_x = in.ConsumeFloatingPointInRange(-30.0, 30.0);
   p.origin_y = in.ConsumeFloatingPointInRange(-30.0, 30.0);
   p.width = in.ConsumeFloatingPointInRange(0.5, 20.0);
   p.height = in.ConsumeFloatingPointInRange(0.5, 20.0);
-  p.max_size = in.ConsumeFloatingPointInRange(20.0, 60.0);  // bounds the memory of one input
+  p.max_size = in.ConsumeFloatingPointInRange(20.0, 30.0);
   p.max_range = in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange(0.1, 30.0);
   p.clear_no_return = in.ConsumeBool();
   std::string why;

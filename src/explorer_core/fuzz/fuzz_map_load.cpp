@@ -25,6 +25,13 @@ const std::string& folder()
     std::string cmd = "mkdir -p '" + d + "'";
     if (std::system(cmd.c_str()) != 0)
       std::abort();
+    // Removed at exit; the command is kept in a plain buffer, which outlives the static strings.
+    static char rm[512];
+    std::snprintf(rm, sizeof(rm), "rm -rf '%s'", d.c_str());
+    std::atexit([] {
+      if (std::system(rm) != 0)
+        std::fprintf(stderr, "fuzz_map_load: could not run %s\n", rm);
+    });
     return d;
   }();
   return dir;

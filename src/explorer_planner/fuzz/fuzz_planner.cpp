@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
   params.unknown_policy = in.PickValueInArray({"free", "forbidden", "near_start"});
   params.goal_search_radius = in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange(0.0, 1.0);
   params.max_iterations = in.ConsumeIntegralInRange<int>(1, 60);
-  params.time_budget = 0.05;
+  params.time_budget = 0.01;  // [s] a few iterations: the checks, not the search, are under test
   params.shortcut_attempts = in.ConsumeIntegralInRange<int>(0, 20);
   params.seed = in.ConsumeIntegralInRange<int>(0, 1000);
   std::string why;

@@ -867,7 +867,12 @@ PlanResult DubinsPlanner::planWith(const PlanRequest& req, const PlannerParams& 
   {
     // The nearest valid cell centre within goal_search_radius, if any.
     std::optional<Pose2D> nearest;
-    if (P.goal_search_radius > 0.0 && std::isfinite(req.goal.x) && std::isfinite(req.goal.y))
+    // Only a goal within the radius of the map can have a valid cell within the radius; farther
+    // ones would put the centre cell near INT_MIN/INT_MAX, and centre + d overflow.
+    const double R = P.goal_search_radius;
+    const bool near_map = req.goal.x >= g.origin_x - R && req.goal.x <= g.origin_x + g.width * g.resolution + R &&
+                          req.goal.y >= g.origin_y - R && req.goal.y <= g.origin_y + g.height * g.resolution + R;
+    if (R > 0.0 && near_map)
     {
       const int reach = static_cast<int>(std::ceil(P.goal_search_radius / g.resolution));
       const auto centre = g.worldToCell(req.goal.x, req.goal.y);

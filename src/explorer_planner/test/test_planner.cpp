@@ -162,6 +162,24 @@ TEST(DubinsMath, SamplingRefusesCurvesTooLongToSample)
   EXPECT_EQ(sampleDubins(Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, 0.2, 0.1).size(), 10u);
 }
 
+// Found by fuzz_planner (UBSan: signed overflow): with goal_search_radius > 0, a goal 1e12 m away
+// gave a centre cell near INT_MIN and the search's centre + d overflowed. Fails before the fix in
+// the sanitizer pass (scripts/test --sanitize=address,undefined), where the overflow aborts.
+TEST(DubinsPlanner, FarGoalWithGoalSearchIsRefusedCleanly)
+{
+  PlannerParams params;
+  params.goal_search_radius = 0.5;
+  params.max_iterations = 50;
+  DubinsPlanner planner(params);
+  planner.setMap(emptyGrid(8, 6));
+  PlanRequest req;
+  req.start = Pose2D{1.0, 1.0, 0.0};
+  req.goal = Pose2D{-1e12, 1.0, 0.0};
+  const PlanResult r = planner.plan(req);
+  EXPECT_EQ(r.status, PlanStatus::kGoalInvalid) << r.message;
+  EXPECT_FALSE(r.goal_moved);
+}
+
 TEST(DubinsPlanner, FreeSpaceMatchesAnalyticDubinsDistance)
 {
   OccupancyGrid grid = emptyGrid(8, 6);

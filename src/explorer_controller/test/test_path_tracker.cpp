@@ -132,3 +132,29 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// Found by fuzz_path_tracker: upper_bound of a NaN arc length is end(), so pointAt(NaN) read one
+// element past both vectors (ASan: heap-buffer-overflow) and returned NaN.
+TEST(PathTracker, PointAtNaNIsTheFirstPoint)
+{
+  PathTracker t;
+  ASSERT_TRUE(t.setPath(lShape(), Pose2D{}, nullptr));
+  const Point2 p = t.pointAt(std::nan(""));
+  EXPECT_EQ(p.x, 0.0);
+  EXPECT_EQ(p.y, 0.0);
+  // The ends still extrapolate.
+  EXPECT_NEAR(t.pointAt(-1.0).x, -1.0, 1e-12);
+  EXPECT_NEAR(t.pointAt(5.0).y, 3.0, 1e-12);
+}
+
+// Found by fuzz_path_tracker: finite but absurd coordinates (1e300 m) were accepted, and squared
+// distances overflowed, so that a finite robot position got a NaN projection.
+TEST(PathTracker, RefusesPosesFarFromTheOrigin)
+{
+  PathTracker t;
+  std::string why;
+  EXPECT_FALSE(t.setPath({Pose2D{0, 0, 0}, Pose2D{1e300, 0, 0}}, Pose2D{}, &why));
+  EXPECT_NE(why.find("pose 1"), std::string::npos) << why;
+  EXPECT_TRUE(t.empty());
+  EXPECT_TRUE(t.setPath({Pose2D{0, 0, 0}, Pose2D{9e5, 0, 0}}, Pose2D{}, &why)) << why;
+}

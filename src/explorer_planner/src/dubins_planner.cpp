@@ -175,7 +175,8 @@ struct DubinsTool
 /// (or proved valid).
 int segmentSteps(double length, double spacing)
 {
-  return std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+  // Saturated before the cast: a double beyond the int range must not be converted (UB).
+  return std::max(1, static_cast<int>(std::min(std::ceil(length / spacing - 1e-9), 1e9)));
 }
 
 /**
@@ -650,10 +651,11 @@ double dubinsDistanceToPoint(const Pose2D& a, double bx, double by, double r)
 
 std::vector<Pose2D> sampleDubins(const Pose2D& a, const Pose2D& b, double r, double spacing)
 {
+  constexpr double kMaxSamples = 1e7;
   DubinsTool tool(r);
   std::vector<Pose2D> out;
   const double length = tool.distance(a, b);
-  if (!(length > 1e-9))
+  if (!(length > 1e-9) || !(length / spacing <= kMaxSamples))
     return out;
   const int n = segmentSteps(length, spacing);
   toState(a, tool.a);
@@ -882,7 +884,12 @@ PlanResult DubinsPlanner::planWith(const PlanRequest& req, const PlannerParams& 
   {
     // The nearest valid cell centre within goal_search_radius, if any.
     std::optional<Pose2D> nearest;
-    if (P.goal_search_radius > 0.0 && std::isfinite(req.goal.x) && std::isfinite(req.goal.y))
+    // Only a goal within the radius of the map can have a valid cell within the radius; farther
+    // ones would put the centre cell near INT_MIN/INT_MAX, and centre + d overflow.
+    const double R = P.goal_search_radius;
+    const bool near_map = req.goal.x >= g.origin_x - R && req.goal.x <= g.origin_x + g.width * g.resolution + R &&
+                          req.goal.y >= g.origin_y - R && req.goal.y <= g.origin_y + g.height * g.resolution + R;
+    if (R > 0.0 && near_map)
     {
       const int reach = static_cast<int>(std::ceil(P.goal_search_radius / g.resolution));
       const auto centre = g.worldToCell(req.goal.x, req.goal.y);

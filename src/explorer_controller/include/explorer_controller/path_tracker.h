@@ -37,7 +37,8 @@ public:
   /**
    * Replaces the path and resets progress. Consecutive poses closer than 1 mm are merged; a path
    * whose poses all coincide becomes a single pose. A single pose is tracked as the straight
-   * segment from `start` to it. Refuses (false, with `why`) an empty path or a non-finite pose.
+   * segment from `start` to it. Refuses (false, with `why`) an empty path, a non-finite pose or
+   * one more than 1000 km (1e6 m) from the origin.
    */
   bool setPath(const std::vector<explorer_core::Pose2D>& poses, const explorer_core::Pose2D& start, std::string* why);
   void clear();
@@ -52,7 +53,8 @@ public:
   /// Projects (x, y) onto the path ahead of the current progress and advances the progress.
   PathProjection update(double x, double y, double search_distance);
 
-  /// Point at arc length s [m]; s beyond the ends is extrapolated along the first/last segment.
+  /// Point at arc length s [m]; s beyond the ends is extrapolated along the first/last segment; NaN
+  /// gives the first point.
   Point2 pointAt(double s) const;
 
   /**

@@ -11,6 +11,7 @@
 //             A new goal replaces the current one without stopping the robot; queries are planned
 //             on a worker thread (NavigationSession holds the state machine).
 #include <actionlib/server/simple_action_server.h>
+#include <boost/make_shared.hpp>
 #include <explorer_msgs/ControllerStatus.h>
 #include <explorer_msgs/NavigationResult.h>
 #include <explorer_msgs/PlanPath.h>
@@ -21,12 +22,14 @@
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <condition_variable>
 #include <limits>
@@ -91,6 +94,7 @@ public:
     job_cv_.notify_one();
     if (worker_.joinable())
       worker_.join();
+    getNodeHandle().getCallbackQueue()->removeByID(reinterpret_cast<uint64_t>(this));  // results not carried out
     if (action_)
       action_->shutdown();
     setOmplLogSink(nullptr);  // the sink refers to this nodelet
@@ -437,12 +441,37 @@ private:
         job = job_;
         job_ = Job();
       }
-      const PlanResult r = planner_->plan(job.request);
-      std::lock_guard<std::mutex> lock(mutex_);
-      publishDiagnostics(r);
-      apply(session_.planDone(job.id, r));
+      auto r = std::make_shared<const PlanResult>(planner_->plan(job.request));
+      // The result is carried out on the nodelet's callback queue, like every other event: the
+      // action server calls our goal and preempt callbacks with its own lock held, and they take
+      // mutex_; ending an action goal under mutex_ from this thread took the two locks the other
+      // way round (a deadlock: the TSan pass's lock-order inversion, and a planner that went
+      // silent in thin_walls seed 3 after two goals 0.5 s apart).
+      const uint64_t id = job.id;
+      getNodeHandle().getCallbackQueue()->addCallback(
+          boost::make_shared<QueuedCall>([this, id, r] {
+            std::lock_guard<std::mutex> lock(mutex_);
+            publishDiagnostics(*r);
+            apply(session_.planDone(id, *r));
+          }),
+          reinterpret_cast<uint64_t>(this));
     }
   }
+
+  /// A function run once on a callback queue.
+  class QueuedCall : public ros::CallbackInterface
+  {
+  public:
+    explicit QueuedCall(std::function<void()> f) : f_(std::move(f)) {}
+    CallResult call() override
+    {
+      f_();
+      return Success;
+    }
+
+  private:
+    std::function<void()> f_;
+  };
 
   // ---- helpers ---------------------------------------------------------------------------------
   bool robotPose(explorer_core::Pose2D& pose, std::string* why = nullptr)

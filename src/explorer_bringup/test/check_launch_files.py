@@ -159,7 +159,7 @@ class LaunchFiles(unittest.TestCase):
     def test_robot_launch_has_the_sim_launch_args_that_apply(self):
         sim = _top_level_args(os.path.join(LAUNCH, 'explore_sim.launch'))
         robot = _top_level_args(os.path.join(LAUNCH, 'explore_robot.launch'))
-        sim_only = {'world', 'x', 'y', 'yaw', 'speed'}
+        sim_only = {'world', 'x', 'y', 'yaw', 'speed', 'odom_noise'}  # odom_noise: the simulator's odometry error
         self.assertEqual(sim - sim_only - robot, set())
         for a in ('lidar', 'slam', 'rviz', 'strategy', 'results_dir', 'max_time'):
             self.assertIn(a, robot)

@@ -28,10 +28,14 @@
 #include "explorer_core/map_io.h"
 #include "oracle_tour.h"
 #include "seeable_area.h"
+#include "tool_cli.h"
 
 namespace
 {
 namespace sa = explorer_core::seeable;
+namespace tool_cli = explorer_core::tool_cli;
+using tool_cli::parseDouble;
+using tool_cli::readFile;
 namespace oc = explorer_core::oracle;
 
 int usage(const char* why)
@@ -42,15 +46,6 @@ int usage(const char* why)
                "[--tour-out FILE.csv]\n",
                why);
   return 2;
-}
-
-bool readFile(const std::string& path, std::string& out)
-{
-  std::ifstream f(path, std::ios::binary);
-  if (!f)
-    return false;
-  out.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  return true;
 }
 
 bool writeFile(const std::string& path, const std::string& text)
@@ -65,12 +60,6 @@ bool writeFile(const std::string& path, const std::string& text)
   return std::rename(tmp.c_str(), path.c_str()) == 0;
 }
 
-bool parseDouble(const char* s, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(s, &end);
-  return end != s && *end == '\0' && std::isfinite(v);
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -90,15 +79,7 @@ int main(int argc, char** argv)
     if (i + 1 >= argc)
       return usage((a + " needs a value").c_str());
     const char* v = argv[++i];
-    double d = 0;
-    auto num = [&](double& dst, double lo, double hi) {
-      if (!parseDouble(v, d) || d < lo || d > hi)
-      {
-        std::fprintf(stderr, "oracle_tour: %s %s: not a number in [%g, %g]\n", a.c_str(), v, lo, hi);
-        std::exit(2);
-      }
-      dst = d;
-    };
+    auto num = [&](double& dst, double lo, double hi) { tool_cli::numberOption("oracle_tour", a, v, lo, hi, dst); };
     if (a == "--radius")
       num(p.robot_radius, 0.0, 10.0);
     else if (a == "--range")

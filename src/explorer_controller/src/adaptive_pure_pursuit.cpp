@@ -110,13 +110,17 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
 
   if (state_ == ControllerState::IDLE || tracker_.empty())
     return stopWith(out, ControllerState::IDLE, "no path");
-  if (!explorer_core::isFinite(robot))
+  if (!explorer_core::isFinite(robot) || std::abs(robot.x) > PathTracker::kMaxCoordinate ||
+      std::abs(robot.y) > PathTracker::kMaxCoordinate)
   {
-    // Transient: the state is kept, so tracking resumes with the next finite pose.
+    // Transient: the state is kept, so tracking resumes with the next usable pose. A pose 1000 km
+    // or more from the origin is a broken transform, and its squared distances overflow (a NaN
+    // angular command, found by fuzz_path_tracker).
     last_v_ = last_w_ = 0.0;
     out.state = ControllerState::FAILED;
-    char buf[160];
-    std::snprintf(buf, sizeof(buf), "robot pose is not finite (%g, %g, %g)", robot.x, robot.y, robot.yaw);
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "robot pose (%g, %g, %g) is not finite or more than 1000 km from the origin",
+                  robot.x, robot.y, robot.yaw);
     out.message = buf;
     return out;
   }

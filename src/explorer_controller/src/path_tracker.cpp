@@ -8,7 +8,6 @@ namespace explorer_controller
 namespace
 {
 constexpr double kMergeDistance = 1e-3;
-constexpr double kMaxCoordinate = 1e6;  // [m] poses beyond are refused
 
 // Smallest t >= t_min in [0, 1] at which a + t (b - a) lies at distance r from c, or -1.
 double circleExit(const Point2& a, const Point2& b, const Point2& c, double r, double t_min)

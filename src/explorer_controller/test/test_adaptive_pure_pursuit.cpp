@@ -79,6 +79,27 @@ TEST(AdaptivePurePursuit, NonFinitePoseStopsButKeepsThePath)
   EXPECT_LE(out.linear, c.params().max_linear_velocity);
 }
 
+// Finding 8 of docs/RELIABILITY.md (fuzz_path_tracker): a finite robot pose of absurd size (a
+// broken transform) made the squared distances overflow and the angular command NaN.
+TEST(AdaptivePurePursuit, AbsurdlyFarPoseStopsButKeepsThePath)
+{
+  AdaptivePurePursuit c{ControllerParams{}};
+  ASSERT_TRUE(c.setPath(line(2.0), Pose2D{}, nullptr));
+  const std::vector<Point2> scan{{1e140, 2.0}, {-4.9e38, -2.6}, {0.9, 2.5}};
+  for (int i = 0; i < 5; ++i)
+    c.compute(Pose2D{0.0, 0.0, 0.0}, scan, 0.03);
+  auto out = c.compute(Pose2D{1.4154294906925409e+65, 1.699924044503126e+308, -3.3305413092482073e+102}, scan, 0.03);
+  EXPECT_EQ(out.state, ControllerState::FAILED);
+  EXPECT_EQ(out.linear, 0.0);
+  EXPECT_EQ(out.angular, 0.0);
+  EXPECT_NE(out.message.find("1000 km"), std::string::npos) << out.message;
+  out = c.compute(Pose2D{2e6, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::FAILED) << "2000 km from the origin";
+  out = c.compute(Pose2D{0.0, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_TRUE(std::isfinite(out.linear) && std::isfinite(out.angular));
+}
+
 TEST(AdaptivePurePursuit, CommandsRespectTheLimits)
 {
   ControllerParams p;

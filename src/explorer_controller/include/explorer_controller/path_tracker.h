@@ -34,6 +34,10 @@ struct PathProjection
 class PathTracker
 {
 public:
+  /// [m] Poses farther than this from the frame's origin are refused (their squared distances
+  /// overflow, and projections become NaN). The controller refuses robot poses beyond it too.
+  static constexpr double kMaxCoordinate = 1e6;
+
   /**
    * Replaces the path and resets progress. Consecutive poses closer than 1 mm are merged; a path
    * whose poses all coincide becomes a single pose. A single pose is tracked as the straight

@@ -277,7 +277,18 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       o = Outcome::kAllBlacklisted;
     }
     else if (!ever_had_frontiers_)
+    {
+      // A map that knows (almost) nothing around the robot is no verdict: a lidar that is still
+      // spinning up, or whose first scans are all below range_min, gives one. Wait for a map that
+      // knows something; a robot whose scans never see anything (one started inside an obstacle)
+      // ends with no_frontiers after the wait.
+      constexpr double kEmptyMapWait = 10.0;  // [s] since the start
+      constexpr double kEmptyMapArea = 0.5;   // [m^2] known
+      if (in.known_area >= 0.0 && in.known_area < kEmptyMapArea && started_at_ >= 0.0 &&
+          in.now - started_at_ < kEmptyMapWait)
+        return cmd;
       o = Outcome::kNoFrontiers;
+    }
     finish(LoopState::kComplete, o, cmd);
     return cmd;
   }

@@ -20,6 +20,7 @@
 #include <visualization_msgs/Marker.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <sys/stat.h>
@@ -461,6 +462,11 @@ private:
                    toString(loop_->outcome()), loop_->goalsSent(), loop_->failures(), loop_->exhaustedFrontiers(),
                    loop_->unproductiveFrontiers(), loop_params_.min_frontier_gain, in.unreachable_frontiers,
                    in.blacklisted_frontiers);
+      if (loop_->outcome() == Outcome::kNoFrontiers && in.known_area >= 0.0 && in.known_area < 0.5)
+        NODELET_ERROR("explorer: the map still knows only %.2f m2 around the robot at (%.2f, %.2f): no scan has "
+                      "shown anything (is the robot inside an obstacle, or are the scans all below range_min? "
+                      "the mapper warns about unusable scans)",
+                      in.known_area, in.pose ? in.pose->x : NAN, in.pose ? in.pose->y : NAN);
       if (return_to_start_ && loop_->state() == LoopState::kComplete)
       {
         sendGoal(start_pose_);

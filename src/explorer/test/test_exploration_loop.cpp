@@ -276,6 +276,43 @@ TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
   EXPECT_FALSE(loop.step(ready(7.0, {a_better, much_better}, GoalStatus::kActive, Pose2D{1, -0.2, 0})).send_goal);
 }
 
+TEST(ExplorationLoop, AnEmptyFirstMapIsNoVerdict)
+{
+  // The first maps know nothing (a lidar spinning up, scans below range_min): wait, then the
+  // frontiers of a map that knows something are explored.
+  {
+    ExplorationLoop loop{LoopParams{}};
+    LoopInputs in = ready(0.0, {});
+    in.known_area = 0.0;
+    EXPECT_FALSE(loop.step(in).finished);
+    in.now = 6.0;
+    EXPECT_FALSE(loop.step(in).finished);
+    in = ready(7.0, {kA});
+    in.known_area = 12.0;
+    EXPECT_TRUE(loop.step(in).send_goal);
+  }
+  // A robot whose scans never see anything (started inside an obstacle): no_frontiers after 10 s.
+  {
+    ExplorationLoop loop{LoopParams{}};
+    LoopInputs in = ready(0.0, {});
+    in.known_area = 0.0;
+    EXPECT_FALSE(loop.step(in).finished);
+    in.now = 9.5;
+    EXPECT_FALSE(loop.step(in).finished);
+    in.now = 10.5;
+    EXPECT_TRUE(loop.step(in).finished);
+    EXPECT_EQ(loop.outcome(), Outcome::kNoFrontiers);
+  }
+  // A map that knows a closed room and no frontier: no_frontiers at once.
+  {
+    ExplorationLoop loop{LoopParams{}};
+    LoopInputs in = ready(0.0, {});
+    in.known_area = 4.0;
+    EXPECT_TRUE(loop.step(in).finished);
+    EXPECT_EQ(loop.outcome(), Outcome::kNoFrontiers);
+  }
+}
+
 TEST(ExplorationLoop, CompletionOutcomes)
 {
   {

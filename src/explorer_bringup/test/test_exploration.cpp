@@ -238,6 +238,15 @@ TEST_F(ExplorationTest, ExploresAsExpected)
   long reachable = 0;
   const cv::Mat in_reach = reachableFree(world.grid, param("start_x", 0.0), param("start_y", 0.0),
                                          param("robot_radius", 0.177), &reachable);
+  if (param("min_coverage", 0.95) <= 0.0 && reachable == 0)
+  {
+    // A start inside an obstacle (start_in_wall.test): the map and report are there and parse,
+    // and there is no reachable area to cover.
+    std::printf("[exploration test] %s: %s after %.0f s; the start (%.2f, %.2f) is inside an obstacle\n",
+                world_yaml.c_str(), done.outcome.c_str(), done.elapsed_time, param("start_x", 0.0),
+                param("start_y", 0.0));
+    return;
+  }
   ASSERT_GT(reachable, 0) << "the robot cannot stand at its start in " << world_yaml;
   const explorer_core::OccupancyThresholds th;
   const auto& wg = world.grid.geometry;

@@ -32,7 +32,7 @@ enum class Outcome
   kRunning,
   kComplete,        ///< no reachable frontier left
   kAllBlacklisted,  ///< frontiers remain, but every one of them failed recently
-  kNoFrontiers,     ///< the very first map has no frontier at all
+  kNoFrontiers,     ///< no frontier was ever found (after a 10 s wait while the map knew < 0.5 m2)
   kPlannerFailed,   ///< the last goal could not be planned
   kBlocked,         ///< the last goal was blocked on the way
   kNoProgress,      ///< the last goal saw no progress within the timeout

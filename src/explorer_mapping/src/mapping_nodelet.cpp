@@ -161,8 +161,8 @@ private:
       std::lock_guard<std::mutex> lock(mutex_);
       if (msg->header.stamp < last_stamp_)
         NODELET_WARN_THROTTLE(kWarnPeriod,
-                              "mapping: scan stamp %.3f is older than the last one %.3f (time jumped back?); tf "
-                              "keeps its newer data, so restart the mapper after a bag loop or sim restart",
+                              "mapping: scan stamp %.3f is older than the last one %.3f (time jumped back: a bag "
+                              "loop or a restart?); the map is kept and the scan integrated",
                               msg->header.stamp.toSec(), last_stamp_.toSec());
       if (matching_)
       {

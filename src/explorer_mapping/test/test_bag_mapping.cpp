@@ -13,8 +13,10 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <string>
 
@@ -81,9 +83,11 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
   std::mutex mutex;
   nav_msgs::OccupancyGrid::ConstPtr map;
   nav_msgs::MapMetaData::ConstPtr metadata;
+  double earliest_stamp = std::numeric_limits<double>::infinity();  // of the maps since the last reset
   ros::Subscriber map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("/map", 1, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
     map = m;
+    earliest_stamp = std::min(earliest_stamp, m->header.stamp.toSec());
   });
   ros::Subscriber meta_sub = nh.subscribe<nav_msgs::MapMetaData>("/map_metadata", 1, [&](const nav_msgs::MapMetaData::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -182,6 +186,36 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
   ASSERT_TRUE(ros::service::call("/mapping/save_map", srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("/nonexistent/dir/map"), std::string::npos) << srv.response.message;
+
+  // The bag once more, as `rosbag play -l` loops it: time jumps back 30 s. tf2_ros's listener
+  // clears the buffer ("Detected jump back in time"), and the mapper integrates the second pass,
+  // scans older than the last one included, onto the map it has: maps stamped in the first half of
+  // the second pass come, and the map still agrees with the room.
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    map.reset();
+    earliest_stamp = std::numeric_limits<double>::infinity();
+  }
+  ASSERT_EQ(shell("rosbag play --clock -q -r 5 " + bag + " > /dev/null"), "");
+  const ros::WallTime loop_deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::WallTime::now() < loop_deadline)
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (map && map->header.stamp.toSec() > kBagStart + 0.8 * kBagDuration)
+        break;
+    }
+    ros::WallDuration(0.1).sleep();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_TRUE(map) << "no /map after the time jump";
+    EXPECT_LT(earliest_stamp, kBagStart + 0.5 * kBagDuration) << "the first half of the second pass was not mapped";
+    EXPECT_GT(map->header.stamp.toSec(), kBagStart + 0.8 * kBagDuration);
+    last = map;
+  }
+  ASSERT_TRUE(explorer_ros::fromRos(*last, grid, error)) << error;
+  expectAgrees(grid, truth.grid, "/map after the time jump");
 
   spinner.stop();
   shell("rm -rf " + dir);

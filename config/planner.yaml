@@ -15,10 +15,14 @@ goal_search_radius: 0.3      # [m] an invalid goal (too close to a wall) moves t
 goal_bias: 0.05              # RRT* goal sampling probability
 range: 3.0                   # [m] RRT* maximum extension (long edges cross rooms; checks skip open space)
 rewire_factor: 1.1           # RRT* k-nearest rewiring factor (>= 1)
-max_iterations: 1000         # RRT* stops at max_iterations ...
-time_budget: 0.5             # [s] ... or at the time budget, whichever first
+max_iterations: 5000         # RRT* stops at max_iterations ...
+time_budget: 2.0             # [s] ... or at the time budget, whichever first
 early_stop_ratio: 0.02       # stop once the cost is within 2% of the Dubins lower bound (0: never)
-improve_iterations: 0        # once the goal is reached, stop after this many more iterations (0: off)
+improve_iterations: 300      # once the goal is reached, stop after this many more iterations (0: off)
+# Long queries across the building keep searching up to 5000 iterations or 2 s; once the goal is
+# reached, 300 more iterations polish the path (the guide chain reaches the goal within about 20
+# iterations, and at 500 iterations the length is within 1.5 % of the best known, docs/planner.md),
+# instead of spending the whole budget. (These three were set by stack.launch until issue #12.)
 seed: 1                      # RNG seed (reproducible queries)
 guide_bias: 0.5              # grid A* guide: first samples along it (doors, mazes), then half the samples near it
 start_headings: 8            # tree roots at 8 headings on the start (the robot turns in place first)

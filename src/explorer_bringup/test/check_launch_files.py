@@ -84,6 +84,62 @@ def _remaps(node):
     return dict(node.remap_args)
 
 
+def _config_keys():
+    """Every top-level key of config/*.yaml, with the files that hold it."""
+    keys = {}
+    for name in sorted(os.listdir(CONFIG)):
+        if name.endswith('.yaml'):
+            with open(os.path.join(CONFIG, name)) as f:
+                for key in (yaml.safe_load(f) or {}):
+                    keys.setdefault(key, []).append(name)
+    return keys
+
+
+def _launch_files():
+    """The launch files of explorer_bringup/launch (recursively) and of every package's launch/."""
+    found = []
+    for top in [LAUNCH] + [os.path.join(os.path.dirname(PKG), p, 'launch') for p in sorted(os.listdir(os.path.dirname(PKG)))
+                           if p != os.path.basename(PKG)]:
+        for folder, _, files in os.walk(top):
+            found += [os.path.join(folder, f) for f in sorted(files) if f.endswith('.launch')]
+    return found
+
+
+def _is_number(text):
+    try:
+        float(text)
+        return True
+    except (TypeError, ValueError):
+        return False
+
+
+def numeric_overrides(launch_file, config_keys):
+    """Numbers written into a launch file over a key of config/*.yaml: a <param> whose value is a
+    numeric literal (not an $(arg ...) a user passes per run), or an inline <rosparam> holding one.
+    config/*.yaml is the single source of the numbers the stack runs with (issue #12)."""
+    import xml.etree.ElementTree as ET
+    found = []
+    for el in ET.parse(launch_file).getroot().iter():
+        if el.tag == 'param' and el.get('value') is not None:
+            value, key = el.get('value').strip(), el.get('name', '').split('/')[-1]
+            if '$(' not in value and _is_number(value) and key in config_keys:
+                found.append('%s: <param name="%s" value="%s"/> overrides %s of %s' % (
+                    os.path.relpath(launch_file, os.path.dirname(PKG)), el.get('name'), value, key,
+                    ', '.join(config_keys[key])))
+        elif el.tag == 'rosparam' and el.get('file') is None and (el.text or '').strip() and '$(' not in el.text:
+            try:
+                data = yaml.safe_load(el.text)
+            except yaml.YAMLError:
+                continue
+            if not isinstance(data, dict):
+                data = {el.get('param', '').split('/')[-1]: data}
+            for key, value in data.items():
+                if isinstance(value, (int, float)) and not isinstance(value, bool) and key in config_keys:
+                    found.append('%s: <rosparam> sets %s: %s over %s' % (
+                        os.path.relpath(launch_file, os.path.dirname(PKG)), key, value, ', '.join(config_keys[key])))
+    return found
+
+
 def _top_level_args(launch_file):
     import xml.etree.ElementTree as ET
     root = ET.parse(launch_file).getroot()
@@ -212,6 +268,32 @@ class LaunchFiles(unittest.TestCase):
 
     def test_record_sim_helper(self):
         self.assertIsNone(_check(os.path.join(HERE, 'record_sim.launch'), ['output:=/tmp/x.bag']))
+
+    def test_launch_files_set_no_numbers_over_the_config(self):
+        keys = _config_keys()
+        files = _launch_files()
+        self.assertIn(os.path.join(LAUNCH, 'include', 'stack.launch'), files)
+        found = [line for f in files for line in numeric_overrides(f, keys)]
+        self.assertEqual(found, [], 'numbers belong in config/*.yaml:\n' + '\n'.join(found))
+
+    def test_numeric_override_check_reports_literals_only(self):
+        keys = {'max_iterations': ['planner.yaml'], 'seed': ['planner.yaml'], 'speed_factor': ['sim.yaml']}
+        d = tempfile.mkdtemp(prefix='explorer_launch_check_')
+        try:
+            f = os.path.join(d, 'x.launch')
+            with open(f, 'w') as fh:
+                fh.write('<launch><arg name="seed" default="1"/><node pkg="a" type="b" name="n">'
+                         '<param name="max_iterations" value="5000"/>'  # reported
+                         '<param name="seed" value="$(arg seed)"/>'  # a per-run argument: fine
+                         '<param name="num_worker_threads" value="6"/>'  # no config key: fine
+                         '<rosparam>speed_factor: 2.0</rosparam>'  # reported
+                         '</node></launch>')
+            found = numeric_overrides(f, keys)
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+        self.assertEqual(len(found), 2, found)
+        self.assertIn('max_iterations', found[0])
+        self.assertIn('speed_factor', found[1])
 
     def test_rviz_config_shows_every_part(self):
         with open(os.path.join(PKG, 'rviz', 'explorer.rviz')) as f:

@@ -110,8 +110,10 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "planner_bench: %s\n", why.c_str());
     return 2;
   }
-  // Refinement is measured, so no early stop; the iteration count or the budget ends each run.
+  // Refinement is measured, so no early stop (neither near the lower bound nor improve_iterations
+  // after the first solution); the iteration count or the budget ends each run.
   base.early_stop_ratio = 0.0;
+  base.improve_iterations = 0;
 
   std::vector<double> first_ms, success;
   std::vector<std::vector<double>> success_t(kBudgets.size());  // reached the goal within each budget

@@ -36,13 +36,6 @@
     <param name="seed" value="$(arg seed)"/>
     <!-- Frontier viewpoints need a position, not a heading: a 360-degree lidar sees all round. -->
     <param name="use_goal_heading" value="false"/>
-    <!-- Long queries across the building keep searching up to 5000 iterations or 2 s; once the
-         goal is reached, 300 more iterations polish the path (the guide chain reaches the goal
-         within about 20 iterations, and at 500 iterations the length is within 1.5 % of the best
-         known, docs/planner.md), instead of spending the whole budget. -->
-    <param name="max_iterations" value="5000"/>
-    <param name="time_budget" value="2.0"/>
-    <param name="improve_iterations" value="300"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="controller" args="load explorer_controller/ControllerNodelet manager"

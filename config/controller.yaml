@@ -54,4 +54,3 @@ odom_timeout: 0.5      # [s] older odometry: stop
 scan_timeout: 0.5      # [s] older scan: stop (when require_scan)
 require_scan: true     # refuse to drive without a recent scan
 use_map: false         # subscribe `map` for the collision check
-tf_timeout: 0.1        # [s] for transforming a path given in another frame

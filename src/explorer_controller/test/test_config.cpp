@@ -15,8 +15,7 @@ using explorer_controller::ControllerParams;
 namespace
 {
 // The nodelet's own keys (not ControllerParams fields).
-const std::set<std::string> kNodeletKeys{"control_rate", "odom_timeout", "scan_timeout", "require_scan", "use_map",
-                                         "tf_timeout"};
+const std::set<std::string> kNodeletKeys{"control_rate", "odom_timeout", "scan_timeout", "require_scan", "use_map"};
 
 // Same key list as the nodelet's loader (forEachParam), reading from YAML instead of rosparam.
 std::set<std::string> load(const YAML::Node& node, ControllerParams& p)

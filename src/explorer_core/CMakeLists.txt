@@ -62,6 +62,11 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()
+  # The robot profile's defaults against config/turtlebot2_kobuki.yaml.
+  catkin_add_gtest(${PROJECT_NAME}_test_robot_profile test/test_robot_profile.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_robot_profile yaml-cpp)
+  target_compile_definitions(${PROJECT_NAME}_test_robot_profile PRIVATE
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   catkin_add_gtest(${PROJECT_NAME}_test_seeable_area test/test_seeable_area.cpp)
   target_link_libraries(${PROJECT_NAME}_test_seeable_area ${PROJECT_NAME}_seeable ${PROJECT_NAME})
   target_include_directories(${PROJECT_NAME}_test_seeable_area PRIVATE tools)

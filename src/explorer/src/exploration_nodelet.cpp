@@ -30,6 +30,7 @@
 #include "explorer/polygon.h"
 #include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
+#include "explorer_core/robot_profile.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
 
@@ -139,9 +140,9 @@ private:
     pnh.param("autostart", autostart_, true);
     pnh.param("return_to_start", return_to_start_, false);
     pnh.param<std::string>("results_dir", results_dir_, "");
-    pnh.param<std::string>("map_frame", map_frame_, "map");
-    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
-    pnh.param("robot_radius", robot_radius_, 0.177);
+    pnh.param<std::string>("map_frame", map_frame_, explorer_core::defaultRobotProfile().map_frame);
+    pnh.param<std::string>("base_frame", base_frame_, explorer_core::defaultRobotProfile().base_frame);
+    pnh.param("robot_radius", robot_radius_, explorer_core::defaultRobotProfile().robot_radius);
     pnh.param("recovery", recovery_enabled_, true);
     pnh.param("checkpoint_period", checkpoint_period_, 30.0);
     if (!(checkpoint_period_ >= 0.0))
@@ -781,7 +782,7 @@ private:
   ros::Time escape_stamp_;  ///< stamp of the escape path being driven
   bool escape_pending_{false};  ///< a stall asked for an escape move, started once the goal is cancelled
   double escape_pending_at_{0.0};
-  double robot_radius_{0.177};
+  double robot_radius_{explorer_core::defaultRobotProfile().robot_radius};
   bool recovery_enabled_{true};
   bool recovery_{false};
   bool recovery_done_for_goal_{false};

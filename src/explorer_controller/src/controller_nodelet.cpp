@@ -76,9 +76,9 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ControllerParams params;
     forEachParam(params, [&](const char* name, auto& field) { pnh.param(name, field, field); });
-    pnh.param("map_frame", global_frame_, std::string("map"));
+    pnh.param("map_frame", global_frame_, explorer_core::defaultRobotProfile().map_frame);
     pnh.param("global_frame", global_frame_, global_frame_);
-    pnh.param("base_frame", base_frame_, std::string("base_footprint"));
+    pnh.param("base_frame", base_frame_, explorer_core::defaultRobotProfile().base_frame);
     pnh.param("control_rate", control_rate_, 20.0);
     pnh.param("odom_timeout", odom_timeout_, 0.5);
     pnh.param("scan_timeout", scan_timeout_, 0.5);

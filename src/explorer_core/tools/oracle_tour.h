@@ -25,7 +25,7 @@ namespace oracle
 {
 struct Params
 {
-  double robot_radius{0.177};  ///< [m] disc robot (TurtleBot 2)
+  double robot_radius{defaultRobotProfile().robot_radius};  ///< [m] disc robot (TurtleBot 2)
   double range{12.0};          ///< [m] lidar range
   double fov_deg{360.0};       ///< lidar field of view; as for the seeable area the robot turns on the
                                ///< spot at a viewpoint, so the view there is the full circle

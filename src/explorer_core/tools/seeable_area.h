@@ -10,6 +10,7 @@
 
 #include "explorer_core/grid.h"
 #include "explorer_core/ray_casting.h"
+#include "explorer_core/robot_profile.h"
 
 namespace explorer_core
 {
@@ -17,7 +18,7 @@ namespace seeable
 {
 struct Params
 {
-  double robot_radius{0.177};  ///< [m] disc robot (TurtleBot 2)
+  double robot_radius{defaultRobotProfile().robot_radius};  ///< [m] disc robot (TurtleBot 2)
   double range{12.0};          ///< [m] lidar range
   double fov_deg{360.0};       ///< lidar field of view; see seeableMask() for why it does not matter
   double pose_step{0.25};      ///< [m] side of the blocks in which one reachable pose is sampled

@@ -58,8 +58,8 @@ constexpr double kThrottle = 5.0;  // [s] between repeated warnings
 /// Nodelet-only settings (the planner's own are PlannerParams).
 struct NodeParams
 {
-  std::string map_frame{"map"};
-  std::string base_frame{"base_footprint"};
+  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
+  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
   bool use_goal_heading{true};   ///< for move_base goals (RViz's 2D Nav Goal gives a heading)
   int max_replan_failures{3};    ///< consecutive failed replans before the goal is aborted
   bool publish_tree{true};

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "explorer_core/robot_profile.h"
+
 namespace explorer_controller
 {
 /**
@@ -14,12 +16,12 @@ namespace explorer_controller
  */
 struct ControllerParams
 {
-  // Robot profile.
-  double robot_radius{0.177};
-  double max_linear_velocity{0.5};
-  double max_angular_velocity{2.0};
-  double max_linear_acceleration{1.0};
-  double max_angular_acceleration{3.0};
+  // Robot profile (defaults: explorer_core::RobotProfile).
+  double robot_radius{explorer_core::defaultRobotProfile().robot_radius};
+  double max_linear_velocity{explorer_core::defaultRobotProfile().max_linear_velocity};
+  double max_angular_velocity{explorer_core::defaultRobotProfile().max_angular_velocity};
+  double max_linear_acceleration{explorer_core::defaultRobotProfile().max_linear_acceleration};
+  double max_angular_acceleration{explorer_core::defaultRobotProfile().max_angular_acceleration};
 
   // Pure pursuit (Coulter 1992) with a speed-scaled lookahead (Nav2 Regulated Pure Pursuit).
   double desired_linear_velocity{0.3};  ///< cruise speed, <= max_linear_velocity

@@ -4,12 +4,14 @@
 
 #include <string>
 
+#include "explorer_core/robot_profile.h"
+
 namespace explorer_mapping
 {
 struct MappingNodeParams
 {
-  std::string map_frame{"map"};    ///< frame of the published map (robot profile key)
-  std::string odom_frame{"odom"};  ///< odometry frame (robot profile key)
+  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};    ///< frame of the published map (robot profile key)
+  std::string odom_frame{explorer_core::defaultRobotProfile().odom_frame};  ///< odometry frame (robot profile key)
   /// true: this mapper is the map source and publishes map -> odom as a static identity, and the
   /// laser pose is looked up in odom_frame; false: a SLAM or localizer provides map -> odom and the
   /// laser pose is looked up in map_frame.

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "explorer_core/robot_profile.h"
+
 namespace explorer_planner
 {
 /// How cells of unknown occupancy are treated by the validity checker.
@@ -22,7 +24,7 @@ struct PlannerParams
 {
   // Robot and map.
   double turning_radius{0.2};      ///< Dubins minimum turning radius [m] (paper: 0.2 and 0.4)
-  double robot_radius{0.177};      ///< disc footprint [m] (robot profile key)
+  double robot_radius{explorer_core::defaultRobotProfile().robot_radius};  ///< disc footprint [m] (robot profile key)
   double safety_margin{0.10};      ///< extra clearance beyond robot_radius [m] (room for the controller)
   /// [m] when no path keeps safety_margin (NO_SOLUTION: a door 0.5 m wide for a 0.354 m robot),
   /// the query is tried again keeping only this much; the path then says so

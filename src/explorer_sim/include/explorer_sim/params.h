@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "explorer_core/robot_profile.h"
+
 namespace explorer_sim
 {
 struct SimulatorParams
@@ -18,12 +20,12 @@ struct SimulatorParams
   double start_y{0.0};             ///< [m]
   double start_yaw{0.0};           ///< [rad]
 
-  // Robot (profile keys)
-  double robot_radius{0.177};            ///< collision disc [m]
-  double max_linear_velocity{0.5};       ///< [m/s], forward and backward
-  double max_angular_velocity{2.0};      ///< [rad/s]
-  double max_linear_acceleration{1.0};   ///< [m/s^2]
-  double max_angular_acceleration{3.0};  ///< [rad/s^2]
+  // Robot (profile keys; defaults: explorer_core::RobotProfile)
+  double robot_radius{explorer_core::defaultRobotProfile().robot_radius};  ///< collision disc [m]
+  double max_linear_velocity{explorer_core::defaultRobotProfile().max_linear_velocity};  ///< [m/s], forward and backward
+  double max_angular_velocity{explorer_core::defaultRobotProfile().max_angular_velocity};  ///< [rad/s]
+  double max_linear_acceleration{explorer_core::defaultRobotProfile().max_linear_acceleration};  ///< [m/s^2]
+  double max_angular_acceleration{explorer_core::defaultRobotProfile().max_angular_acceleration};  ///< [rad/s^2]
   double contact_release_distance{0.01}; ///< a contact episode ends when the gap to obstacles exceeds this [m]
 
   // Timing (sim time)
@@ -40,8 +42,8 @@ struct SimulatorParams
   std::string scan_topic{"scan"};
   std::string ground_truth_topic{"base_pose_ground_truth"};
   std::string world_frame{"map"};
-  std::string odom_frame{"odom"};
-  std::string base_frame{"base_footprint"};
+  std::string odom_frame{explorer_core::defaultRobotProfile().odom_frame};
+  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
   std::string base_link_frame{"base_link"};
   std::string laser_frame{"laser"};
   double base_link_z{0.0102};  ///< height of base_link above base_footprint [m] (Kobuki)

@@ -56,6 +56,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()
+  target_link_libraries(${PROJECT_NAME}_test_params yaml-cpp)
   target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE
     FRONTIERS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_compile_definitions(${PROJECT_NAME}_test_incremental PRIVATE

@@ -35,6 +35,8 @@ constexpr char kFrontiersTopic[] = "frontiers";
 constexpr char kMarkersTopic[] = "markers";
 constexpr char kGetFrontiersService[] = "get_frontiers";
 constexpr char kBlacklistService[] = "blacklist";
+/// The planner of stack.launch, beside this node: its narrow_safety_margin must be our inflation_margin.
+constexpr char kPlannerMarginParam[] = "planner/narrow_safety_margin";
 
 geometry_msgs::Point point(double x, double y, double z = 0.0)
 {
@@ -91,6 +93,22 @@ public:
   }
 
 private:
+  /// inflation_margin must equal the planner's narrow_safety_margin (a frontier is reachable when the
+  /// planner can get there at all); both come from different files (frontiers.yaml, planner.yaml),
+  /// so a planner beside us in the same namespace is checked at start-up. No planner: nothing to check.
+  void checkPlannerMargin(ros::NodeHandle& nh, double inflation_margin)
+  {
+    const std::string key = nh.resolveName(kPlannerMarginParam);
+    double planner_margin = 0.0;
+    if (!nh.getParam(kPlannerMarginParam, planner_margin))
+      return;
+    if (std::abs(planner_margin - inflation_margin) > 1e-9)
+      NODELET_ERROR("frontiers: inflation_margin %g (~inflation_margin, config/frontiers.yaml) differs from the "
+                    "planner's narrow_safety_margin %g (%s, config/planner.yaml): they must be equal, or frontiers "
+                    "are called reachable where the planner cannot go (or missed where it can)",
+                    inflation_margin, planner_margin, key.c_str());
+  }
+
   void onInit() override
   {
     ros::NodeHandle& nh = getNodeHandle();
@@ -103,9 +121,12 @@ private:
       NODELET_FATAL("frontiers: refusing the parameters: %s", why.c_str());
       throw std::invalid_argument("frontiers: " + why);
     }
-    pnh.param<std::string>("map_frame", map_frame_, "map");
-    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
-    pnh.param("publish_cells", publish_cells_, false);
+    FrontierNodeParams node;
+    node.load([&](const char* key, auto& field) { pnh.param(key, field, field); });
+    map_frame_ = node.map_frame;
+    base_frame_ = node.base_frame;
+    publish_cells_ = node.publish_cells;
+    checkPlannerMargin(nh, p.inflation_margin);
     pipeline_ = std::make_unique<FrontierPipeline>(p);
 
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);

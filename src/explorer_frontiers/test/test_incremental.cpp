@@ -133,8 +133,18 @@ Pose2D clearPose(FrontierDetector& d, const OccupancyGrid& g, std::mt19937& rng)
   return {g.geometry.cellCenterX(g.geometry.width / 2), g.geometry.cellCenterY(g.geometry.height / 2), 0.0};
 }
 
+/// The parameters these tests were written with: the struct defaults of then (min_frontier_length
+/// 0.3 m; the default is now config/frontiers.yaml's 0.5 m), so that they keep checking as many
+/// short clusters as before.
+FrontierParams testParams()
+{
+  FrontierParams p;
+  p.min_frontier_length = 0.3;
+  return p;
+}
+
 void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, int steps,
-                      FrontierParams p = FrontierParams{})
+                      FrontierParams p = testParams())
 {
   SCOPED_TRACE("map " + map + ", seed " + std::to_string(seed) + ", neighbourhood " + std::to_string(neighbourhood) +
                ", dilation " + std::to_string(p.inflationRadius()) + " m");
@@ -203,11 +213,11 @@ TEST(IncrementalUpdate, EqualsFullDetectionWithTheFourNeighbourhood)
 
 TEST(IncrementalUpdate, EqualsFullDetectionWithOtherDilationRadii)
 {
-  FrontierParams wide;  // 0.277 m: 5 cells at 0.05 m, and longer minimum clusters
+  FrontierParams wide = testParams();  // 0.277 m: 5 cells at 0.05 m, and longer minimum clusters
   wide.inflation_margin = 0.10;
   wide.min_frontier_length = 0.5;
   checkRandomEdits("office.yaml", 8, 41, 30, wide);
-  FrontierParams none;  // a dilation radius of 0 cells
+  FrontierParams none = testParams();  // a dilation radius of 0 cells
   none.robot_radius = 0.01;
   none.inflation_margin = 0.0;
   checkRandomEdits("office.yaml", 8, 43, 30, none);
@@ -217,7 +227,7 @@ TEST(IncrementalUpdate, NoChangeKeepsTheResult)
 {
   std::mt19937 rng(5);
   const OccupancyGrid g = withHoles(loadMap("office.yaml"), rng, 20);
-  FrontierDetector d{FrontierParams{}};
+  FrontierDetector d{testParams()};
   std::vector<Frontier> a, b;
   std::string error;
   ASSERT_TRUE(d.detect(g, a, error));
@@ -232,8 +242,8 @@ TEST(IncrementalUpdate, APipelineDiffsSameGeometryAndRedoesAGrownOrShiftedMap)
   std::mt19937 rng(seed);
   const OccupancyGrid truth = loadMap("office.yaml");
   OccupancyGrid grid = withHoles(truth, rng, 30);
-  FrontierPipeline pipe{FrontierParams{}};
-  FrontierDetector full{FrontierParams{}};
+  FrontierPipeline pipe{testParams()};
+  FrontierDetector full{testParams()};
   std::vector<Frontier> ff;
   std::string error;
   ASSERT_TRUE(pipe.setMap(grid, error)) << error;

@@ -2,13 +2,73 @@
 // with their name and value.
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <vector>
 
+#include "explorer_core/robot_profile.h"
 #include "explorer_frontiers/params_yaml.h"
 
 using namespace explorer_frontiers;
+
+namespace
+{
+const std::string kConfig = FRONTIERS_CONFIG_DIR;
+
+/// The files stack.launch (and playback.launch) load into the frontier nodelet's namespace, in order.
+const std::vector<std::string> kComposed{kConfig + "/turtlebot2_kobuki.yaml", kConfig + "/frontiers.yaml"};
+
+/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
+std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
+{
+  std::map<std::string, YAML::Node> out;
+  for (const auto& f : files)
+    for (const auto& kv : YAML::LoadFile(f))
+      out[kv.first.as<std::string>()] = kv.second;
+  return out;
+}
+
+template <class T>
+std::string text(const T& v)
+{
+  if constexpr (std::is_same_v<T, std::string>)
+    return "'" + v + "'";
+  else
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  }
+}
+
+/// "key: default D, YAML Y" for every key of `params` (visited by its load()) whose composed YAML
+/// value differs from the default-constructed struct's; the keys visited are added to `known`.
+template <class Params>
+std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml, std::set<std::string>& known)
+{
+  Params defaults;
+  std::vector<std::string> out;
+  defaults.load([&](const char* key, auto& field) {
+    known.insert(key);
+    const auto it = yaml.find(key);
+    if (it == yaml.end())
+      return;
+    const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
+    if (!(shipped == field))
+      out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
+  });
+  return out;
+}
+}  // namespace
 
 TEST(Params, DefaultsValidate)
 {
@@ -29,6 +89,47 @@ TEST(Params, ShippedConfigAndRobotProfileLoadAndValidate)
   std::string err;
   ASSERT_TRUE(loadParamsYaml(std::string(FRONTIERS_CONFIG_DIR) + "/turtlebot2_kobuki.yaml", p, err));
   EXPECT_NEAR(p.robot_radius, 0.177, 1e-12);
+}
+
+// What the launch files compose for the frontier nodelet is the struct defaults, key for key, and
+// holds no key that nobody reads: the tests and the benchmark, which build FrontierParams{}, run the
+// shipped configuration.
+TEST(Params, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
+{
+  const auto yaml = compose(kComposed);
+  std::set<std::string> known;
+  for (const auto& d : defaultsDiffering<FrontierParams>(yaml, known))
+    ADD_FAILURE() << "FrontierParams " << d;
+  for (const auto& d : defaultsDiffering<FrontierNodeParams>(yaml, known))
+    ADD_FAILURE() << "FrontierNodeParams " << d;
+  explorer_core::RobotProfile profile;  // the profile's other keys serve other nodes
+  profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
+  for (const auto& kv : yaml)
+    EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + frontiers.yaml";
+}
+
+// The dilation of the frontier detector is the planner's narrow clearance: a frontier is reachable
+// when the planner can get there at all (a 0.5 m door too). Two files hold the two values; the
+// frontier nodelet also logs an ERROR at start-up when the planner beside it has another value.
+TEST(Params, ShippedInflationMarginIsThePlannersNarrowSafetyMargin)
+{
+  const YAML::Node frontiers = YAML::LoadFile(kConfig + "/frontiers.yaml");
+  const YAML::Node planner = YAML::LoadFile(kConfig + "/planner.yaml");
+  ASSERT_TRUE(frontiers["inflation_margin"] && planner["narrow_safety_margin"]);
+  EXPECT_EQ(frontiers["inflation_margin"].as<double>(), planner["narrow_safety_margin"].as<double>())
+      << "frontiers.yaml inflation_margin " << frontiers["inflation_margin"].as<std::string>()
+      << " != planner.yaml narrow_safety_margin " << planner["narrow_safety_margin"].as<std::string>();
+}
+
+TEST(Params, DefaultsCheckFindsADifferingValue)
+{
+  std::map<std::string, YAML::Node> yaml{{"min_frontier_length", YAML::Load("0.25")},
+                                         {"strategy", YAML::Load("nearest")}};
+  std::set<std::string> known;
+  const auto found = defaultsDiffering<FrontierParams>(yaml, known);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0], "min_frontier_length: default 0.5, YAML 0.25");
+  EXPECT_EQ(found[1], "strategy: default 'combined', YAML 'nearest'");
 }
 
 TEST(Params, YamlValuesOverrideDefaultsAndTypeErrorsAreReported)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "explorer_core/grid.h"
+#include "explorer_core/robot_profile.h"
 
 namespace explorer_frontiers
 {
@@ -29,12 +30,12 @@ struct FrontierParams
   int occupied_min{65};
 
   // Detection.
-  double robot_radius{0.177};      ///< [m] disc robot
+  double robot_radius{explorer_core::defaultRobotProfile().robot_radius};  ///< [m] disc robot (robot profile key)
   double inflation_margin{0.04};   ///< [m] added to robot_radius for the dilated obstacles
   int neighbourhood{8};            ///< 4 or 8: which unknown neighbours make a free cell a frontier cell
 
   // Clustering (8-connected components of frontier cells).
-  double min_frontier_length{0.3};  ///< [m] clusters with fewer cells x resolution are dropped
+  double min_frontier_length{0.5};  ///< [m] clusters with fewer cells x resolution are dropped
   double max_frontier_extent{3.0};  ///< [m] clusters whose bounding-box diagonal exceeds this are split
 
   // Viewpoints.
@@ -88,6 +89,22 @@ struct FrontierParams
     get("min_distance", min_distance);
     get("hysteresis_margin", hysteresis_margin);
     get("hysteresis_radius", hysteresis_radius);
+  }
+};
+
+/// The frontier nodelet's own keys (config/frontiers.yaml's last block; frames from the robot profile).
+struct FrontierNodeParams
+{
+  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
+  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
+  bool publish_cells{false};  ///< fill Frontier.cells in ~frontiers (large messages)
+
+  template <class Get>
+  void load(Get&& get)
+  {
+    get("map_frame", map_frame);
+    get("base_frame", base_frame);
+    get("publish_cells", publish_cells);
   }
 };
 

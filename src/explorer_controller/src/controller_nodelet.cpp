@@ -76,14 +76,16 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ControllerParams params;
     forEachParam(params, [&](const char* name, auto& field) { pnh.param(name, field, field); });
-    pnh.param("map_frame", global_frame_, explorer_core::defaultRobotProfile().map_frame);
+    ControllerNodeParams node;
+    forEachParam(node, [&](const char* name, auto& field) { pnh.param(name, field, field); });
+    global_frame_ = node.map_frame;
     pnh.param("global_frame", global_frame_, global_frame_);
-    pnh.param("base_frame", base_frame_, explorer_core::defaultRobotProfile().base_frame);
-    pnh.param("control_rate", control_rate_, 20.0);
-    pnh.param("odom_timeout", odom_timeout_, 0.5);
-    pnh.param("scan_timeout", scan_timeout_, 0.5);
-    pnh.param("require_scan", require_scan_, true);
-    pnh.param("use_map", use_map_, false);
+    base_frame_ = node.base_frame;
+    control_rate_ = node.control_rate;
+    odom_timeout_ = node.odom_timeout;
+    scan_timeout_ = node.scan_timeout;
+    require_scan_ = node.require_scan;
+    use_map_ = node.use_map;
     std::string why = params.validate();
     if (why.empty() && !(control_rate_ > 0.0 && std::isfinite(control_rate_)))
       why = "control_rate must be positive, got " + std::to_string(control_rate_);

@@ -3,22 +3,24 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "explorer_controller/controller_params.h"
+#include "explorer_core/robot_profile.h"
 
+using explorer_controller::ControllerNodeParams;
 using explorer_controller::ControllerParams;
 
 namespace
 {
-// The nodelet's own keys (not ControllerParams fields).
-const std::set<std::string> kNodeletKeys{"control_rate", "odom_timeout", "scan_timeout", "require_scan", "use_map"};
-
 // Same key list as the nodelet's loader (forEachParam), reading from YAML instead of rosparam.
-std::set<std::string> load(const YAML::Node& node, ControllerParams& p)
+template <class Params>
+std::set<std::string> load(const YAML::Node& node, Params& p)
 {
   std::set<std::string> used;
   explorer_controller::forEachParam(p, [&](const char* name, auto& field) {
@@ -30,25 +32,77 @@ std::set<std::string> load(const YAML::Node& node, ControllerParams& p)
   });
   return used;
 }
+
+template <class Params>
+std::set<std::string> keysOf()
+{
+  Params p;
+  std::set<std::string> keys;
+  explorer_controller::forEachParam(p, [&](const char* name, auto&) { keys.insert(name); });
+  return keys;
+}
+
+template <class T>
+std::string text(const T& v)
+{
+  if constexpr (std::is_same_v<T, std::string>)
+    return "'" + v + "'";
+  else
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  }
+}
+
+/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
+std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
+{
+  std::map<std::string, YAML::Node> out;
+  for (const auto& f : files)
+    for (const auto& kv : YAML::LoadFile(f))
+      out[kv.first.as<std::string>()] = kv.second;
+  return out;
+}
+
+/// "key: default D, YAML Y" for every key of Params whose composed YAML value differs from the default.
+template <class Params>
+std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml)
+{
+  Params defaults;
+  std::vector<std::string> out;
+  explorer_controller::forEachParam(defaults, [&](const char* key, auto& field) {
+    const auto it = yaml.find(key);
+    if (it == yaml.end())
+      return;
+    const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
+    if (!(shipped == field))
+      out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
+  });
+  return out;
+}
+
+const std::string kDir = CONFIG_DIR;
+/// What stack.launch and controller.launch load into the controller's namespace, in order.
+const std::vector<std::string> kComposed{kDir + "/turtlebot2_kobuki.yaml", kDir + "/controller.yaml"};
 }  // namespace
 
 TEST(Config, ShippedControllerYamlWithEveryRobotProfileIsValid)
 {
-  const std::string dir = CONFIG_DIR;
-  const YAML::Node controller = YAML::LoadFile(dir + "/controller.yaml");
+  const YAML::Node controller = YAML::LoadFile(kDir + "/controller.yaml");
   // Every key is known: a typo would otherwise be silently ignored.
-  ControllerParams probe;
-  const std::set<std::string> used = load(controller, probe);
+  const std::set<std::string> params = keysOf<ControllerParams>(), nodelet = keysOf<ControllerNodeParams>();
   for (const auto& kv : controller)
   {
     const std::string key = kv.first.as<std::string>();
-    EXPECT_TRUE(used.count(key) || kNodeletKeys.count(key)) << "unknown key in controller.yaml: " << key;
+    EXPECT_TRUE(params.count(key) || nodelet.count(key)) << "unknown key in controller.yaml: " << key;
   }
   EXPECT_GT(controller["control_rate"].as<double>(), 0.0);
   for (const std::string profile : {"turtlebot2_kobuki.yaml"})
   {
     ControllerParams p;
-    const std::set<std::string> robot = load(YAML::LoadFile(dir + "/" + profile), p);
+    const std::set<std::string> robot = load(YAML::LoadFile(kDir + "/" + profile), p);
     EXPECT_TRUE(robot.count("robot_radius") && robot.count("max_linear_velocity")) << profile;
     load(controller, p);
     EXPECT_EQ(p.validate(), "") << profile;
@@ -59,19 +113,32 @@ TEST(Config, ShippedControllerYamlWithEveryRobotProfileIsValid)
 TEST(Config, ShippedControllerYamlIsTheStructDefaults)
 {
   // The benchmark and the closed-loop tests run ControllerParams{}: they measure the shipped config.
-  const std::string dir = CONFIG_DIR;
-  ControllerParams shipped;
-  load(YAML::LoadFile(dir + "/turtlebot2_kobuki.yaml"), shipped);
-  load(YAML::LoadFile(dir + "/controller.yaml"), shipped);
-  ControllerParams defaults;
-  std::vector<std::string> names;
-  explorer_controller::forEachParam(defaults, [&](const char* name, auto&) { names.emplace_back(name); });
-  std::size_t i = 0;
-  std::vector<double> a, b;
-  explorer_controller::forEachParam(shipped, [&](const char*, auto& v) { a.push_back(static_cast<double>(v)); });
-  explorer_controller::forEachParam(defaults, [&](const char*, auto& v) { b.push_back(static_cast<double>(v)); });
-  for (i = 0; i < names.size(); ++i)
-    EXPECT_DOUBLE_EQ(a[i], b[i]) << names[i];
+  // Composed as the launch files load it (robot profile, then controller.yaml), every key is one the
+  // nodelet reads (or another node's robot profile key), and every value is the struct default.
+  const auto yaml = compose(kComposed);
+  for (const auto& d : defaultsDiffering<ControllerParams>(yaml))
+    ADD_FAILURE() << "ControllerParams " << d;
+  for (const auto& d : defaultsDiffering<ControllerNodeParams>(yaml))
+    ADD_FAILURE() << "ControllerNodeParams " << d;
+  std::set<std::string> known = keysOf<ControllerParams>();
+  const auto nodelet = keysOf<ControllerNodeParams>();
+  known.insert(nodelet.begin(), nodelet.end());
+  explorer_core::RobotProfile profile;
+  profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
+  for (const auto& kv : yaml)
+    EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + controller.yaml";
+}
+
+TEST(Config, DefaultsCheckFindsADifferingValue)
+{
+  const std::map<std::string, YAML::Node> yaml{{"lookahead_time", YAML::Load("1.5")},
+                                               {"base_frame", YAML::Load("base_link")}};
+  const auto params = defaultsDiffering<ControllerParams>(yaml);
+  ASSERT_EQ(params.size(), 1u);
+  EXPECT_EQ(params[0], "lookahead_time: default 1.2, YAML 1.5");
+  const auto nodelet = defaultsDiffering<ControllerNodeParams>(yaml);
+  ASSERT_EQ(nodelet.size(), 1u);
+  EXPECT_EQ(nodelet[0], "base_frame: default 'base_footprint', YAML 'base_link'");
 }
 
 int main(int argc, char** argv)

@@ -198,4 +198,32 @@ void forEachParam(ControllerParams& p, F&& f)
   f("recovery_approach_tolerance", p.recovery_approach_tolerance);
 }
 
+/**
+ * The controller nodelet's own keys (config/controller.yaml's last block; frames from the robot
+ * profile). `global_frame`, when set, overrides map_frame (the nodelet reads it after this).
+ */
+struct ControllerNodeParams
+{
+  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
+  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
+  double control_rate{20.0};  ///< [Hz] cmd_vel and status
+  double odom_timeout{0.5};   ///< [s] older odometry: stop
+  double scan_timeout{0.5};   ///< [s] older scan: stop (when require_scan)
+  bool require_scan{true};    ///< refuse to drive without a recent scan
+  bool use_map{false};        ///< subscribe `map` for the collision check
+};
+
+/// Calls `f(name, field)` for every ControllerNodeParams key.
+template <class F>
+void forEachParam(ControllerNodeParams& p, F&& f)
+{
+  f("map_frame", p.map_frame);
+  f("base_frame", p.base_frame);
+  f("control_rate", p.control_rate);
+  f("odom_timeout", p.odom_timeout);
+  f("scan_timeout", p.scan_timeout);
+  f("require_scan", p.require_scan);
+  f("use_map", p.use_map);
+}
+
 }  // namespace explorer_controller

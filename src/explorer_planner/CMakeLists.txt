@@ -62,6 +62,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME}_core)
   endforeach()
+  target_link_libraries(${PROJECT_NAME}_test_params yaml-cpp)
   target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
   find_package(rostest REQUIRED)

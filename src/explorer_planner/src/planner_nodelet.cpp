@@ -40,6 +40,7 @@
 
 #include "explorer_planner/dubins_planner.h"
 #include "explorer_planner/navigation_session.h"
+#include "explorer_planner/node_params.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
 
@@ -54,33 +55,6 @@ constexpr char kActionName[] = "move_base";
 constexpr int kQueue = 1;
 constexpr double kThrottle = 5.0;  // [s] between repeated warnings
 }  // namespace
-
-/// Nodelet-only settings (the planner's own are PlannerParams).
-struct NodeParams
-{
-  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
-  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
-  bool use_goal_heading{true};   ///< for move_base goals (RViz's 2D Nav Goal gives a heading)
-  int max_replan_failures{3};    ///< consecutive failed replans before the goal is aborted
-  bool publish_tree{true};
-  double tf_timeout{0.1};        ///< [s] for the robot pose lookup
-  /// [s] the controller may report FAILED (stale odometry or scan: a driver hiccup, a loaded
-  /// machine) this long, standing still, before the goal is aborted; 0: abort at once.
-  double controller_patience{10.0};
-
-  bool validate(std::string* why) const
-  {
-    if (map_frame.empty() || base_frame.empty())
-      return (*why = "map_frame and base_frame must not be empty"), false;
-    if (max_replan_failures < 0)
-      return (*why = "max_replan_failures = " + std::to_string(max_replan_failures) + ": must be >= 0"), false;
-    if (!(tf_timeout >= 0.0 && tf_timeout <= 5.0))
-      return (*why = "tf_timeout = " + std::to_string(tf_timeout) + ": must be in [0, 5] s"), false;
-    if (!(controller_patience >= 0.0 && std::isfinite(controller_patience)))
-      return (*why = "controller_patience = " + std::to_string(controller_patience) + ": must be >= 0 s"), false;
-    return true;
-  }
-};
 
 class PlannerNodelet : public nodelet::Nodelet
 {
@@ -110,13 +84,7 @@ private:
     PlannerParams params;
     auto get = [&](const char* name, auto& value) { return pnh.getParam(name, value); };
     readParams(params, get);
-    pnh.param("map_frame", node_.map_frame, node_.map_frame);
-    pnh.param("base_frame", node_.base_frame, node_.base_frame);
-    pnh.param("use_goal_heading", node_.use_goal_heading, node_.use_goal_heading);
-    pnh.param("max_replan_failures", node_.max_replan_failures, node_.max_replan_failures);
-    pnh.param("publish_tree", node_.publish_tree, node_.publish_tree);
-    pnh.param("tf_timeout", node_.tf_timeout, node_.tf_timeout);
-    pnh.param("controller_patience", node_.controller_patience, node_.controller_patience);
+    node_.load([&](const char* name, auto& value) { pnh.param(name, value, value); });
     std::string why;
     if (!params.validate(&why) || !node_.validate(&why))
     {

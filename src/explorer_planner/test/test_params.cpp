@@ -1,12 +1,76 @@
 // PlannerParams: validation, and every shipped config file through the YAML loader.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <string>
+#include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "explorer_core/robot_profile.h"
+#include "explorer_planner/node_params.h"
 #include "explorer_planner/planner_params.h"
 
 using namespace explorer_planner;
+
+namespace
+{
+/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
+std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
+{
+  std::map<std::string, YAML::Node> out;
+  for (const auto& f : files)
+    for (const auto& kv : YAML::LoadFile(f))
+      out[kv.first.as<std::string>()] = kv.second;
+  return out;
+}
+
+template <class T>
+std::string text(const T& v)
+{
+  if constexpr (std::is_same_v<T, std::string>)
+    return "'" + v + "'";
+  else
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  }
+}
+
+/// "key: default D, YAML Y" for every key `visit` hands over whose composed YAML value differs
+/// from the default; the keys visited are added to `known`.
+template <class Visit>
+std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml, std::set<std::string>& known,
+                                           Visit&& visit)
+{
+  std::vector<std::string> out;
+  visit([&](const char* key, auto& field) {
+    known.insert(key);
+    const auto it = yaml.find(key);
+    if (it != yaml.end())
+    {
+      const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
+      if (!(shipped == field))
+        out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
+    }
+    return true;
+  });
+  return out;
+}
+
+std::vector<std::string> plannerDefaultsDiffering(const std::map<std::string, YAML::Node>& yaml,
+                                                  std::set<std::string>& known)
+{
+  PlannerParams p;
+  return defaultsDiffering(yaml, known, [&](auto&& get) { readParams(p, get); });
+}
+}  // namespace
 
 TEST(PlannerParams, DefaultsValidate)
 {
@@ -51,6 +115,38 @@ TEST(PlannerParams, ShippedConfigsLoadAndValidate)
   std::string error;
   ASSERT_TRUE(loadParamsYaml(std::string(CONFIG_DIR) + "/turtlebot2_kobuki.yaml", p, error)) << error;
   EXPECT_DOUBLE_EQ(p.robot_radius, 0.177);
+}
+
+// What stack.launch composes for the planner (the robot profile, then planner.yaml) is the struct
+// defaults, key for key, and holds no key that nobody reads: the unit tests, the benchmark and the
+// launch files then start from the same configuration.
+TEST(PlannerParams, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
+{
+  const std::string dir = CONFIG_DIR;
+  const auto yaml = compose({dir + "/turtlebot2_kobuki.yaml", dir + "/planner.yaml"});
+  std::set<std::string> known;
+  for (const auto& d : plannerDefaultsDiffering(yaml, known))
+    ADD_FAILURE() << "PlannerParams " << d;
+  NodeParams node;
+  for (const auto& d : defaultsDiffering(yaml, known, [&](auto&& get) { node.load(get); }))
+    ADD_FAILURE() << "NodeParams (planner_nodelet) " << d;
+  explorer_core::RobotProfile profile;  // the profile's other keys serve other nodes
+  profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
+  for (const auto& kv : yaml)
+    EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + planner.yaml";
+  std::string why;
+  EXPECT_TRUE(node.validate(&why)) << why;
+}
+
+TEST(PlannerParams, DefaultsCheckFindsADifferingValue)
+{
+  const std::map<std::string, YAML::Node> yaml{{"max_iterations", YAML::Load("1000")},
+                                               {"unknown_policy", YAML::Load("forbidden")}};
+  std::set<std::string> known;
+  const auto found = plannerDefaultsDiffering(yaml, known);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0], "unknown_policy: default 'free', YAML 'forbidden'");
+  EXPECT_EQ(found[1], "max_iterations: default 5000, YAML 1000");
 }
 
 TEST(PlannerParams, LoaderReportsTypeErrorsAndMissingFiles)

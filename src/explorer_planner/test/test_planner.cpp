@@ -70,9 +70,26 @@ PlanRequest aroundTheWall()
   return req;
 }
 
-PlannerParams testParams(int seed)
+/// The PlannerParams defaults these tests were written with, before the defaults became
+/// config/planner.yaml's (issue #12): plain RRT* (no guide, one start heading), no goal search, a
+/// 0.3 m start escape, no improve_iterations stop, 1000 iterations or 0.5 s. Each test turns on what
+/// it is about.
+PlannerParams legacyDefaults()
 {
   PlannerParams p;
+  p.start_escape_radius = 0.3;
+  p.goal_search_radius = 0.0;
+  p.max_iterations = 1000;
+  p.time_budget = 0.5;
+  p.improve_iterations = 0;
+  p.start_headings = 1;
+  p.guide_bias = 0.0;
+  return p;
+}
+
+PlannerParams testParams(int seed)
+{
+  PlannerParams p = legacyDefaults();
   p.seed = seed;
   p.max_iterations = 1500;
   p.time_budget = 30.0;  // iterations terminate; the time budget only guards against hangs
@@ -167,7 +184,7 @@ TEST(DubinsMath, SamplingRefusesCurvesTooLongToSample)
 // the sanitizer pass (scripts/test --sanitize=address,undefined), where the overflow aborts.
 TEST(DubinsPlanner, FarGoalWithGoalSearchIsRefusedCleanly)
 {
-  PlannerParams params;
+  PlannerParams params = legacyDefaults();
   params.goal_search_radius = 0.5;
   params.max_iterations = 50;
   DubinsPlanner planner(params);
@@ -673,7 +690,7 @@ TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
   for (int seed = 1; seed <= 5; ++seed)
   {
     PlannerParams p = testParams(seed);
-    p.max_iterations = 5000;  // as the exploration stack runs it (stack.launch)
+    p.max_iterations = 5000;  // as the exploration stack runs it (config/planner.yaml)
     DubinsPlanner planner(p);
     planner.setMap(grid);
     const PlanResult r = planner.plan(req);

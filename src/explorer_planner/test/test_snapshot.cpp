@@ -13,6 +13,10 @@ using namespace explorer_planner;
 
 namespace
 {
+/// The start escape radius these tests were written with (the struct default before it became
+/// config/planner.yaml's 1.0 m, issue #12).
+constexpr double kStartEscapeRadius = 0.3;
+
 OccupancyGrid clutter(unsigned seed)
 {
   GridGeometry g;
@@ -43,6 +47,7 @@ TEST(ValidityRule, ClearanceAndPolicies)
   grid.at(5, 5) = explorer_core::kUnknown;
   const MapSnapshot map(grid, explorer_core::OccupancyThresholds{});
   PlannerParams p;
+  p.start_escape_radius = kStartEscapeRadius;
   p.safety_margin = 0.03;  // clearance 0.207 m
   const ValidityRule rule(map, p, explorer_core::Pose2D{1.9, 1.9, 0.0});
   EXPECT_FALSE(rule.valid(g.cellCenterX(20), g.cellCenterY(20)));
@@ -73,6 +78,7 @@ TEST(ValidityRule, EveryPositionWithinTheSafeRadiusIsValid)
     const MapSnapshot map(grid, explorer_core::OccupancyThresholds{});
     const auto& g = grid.geometry;
     PlannerParams p;
+    p.start_escape_radius = kStartEscapeRadius;
     p.robot_radius = 0.1;
     p.safety_margin = 0.0;
     const ValidityRule rule(map, p, {0.0, 3.0, 0.0});

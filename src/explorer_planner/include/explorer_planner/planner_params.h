@@ -47,25 +47,25 @@ struct PlannerParams
   double unknown_start_radius{0.5};    ///< [m] for near_start
   /// A start inside the inflated zone (but not on an obstacle cell) is accepted; within this radius
   /// [m] of the start the required clearance is relaxed to the start's own, so the robot can leave.
-  double start_escape_radius{0.3};
+  double start_escape_radius{1.0};
   double goal_tolerance{0.1};      ///< goal position tolerance [m]
   /// A goal that is invalid (too close to an obstacle, in one, in forbidden unknown) is moved to the
   /// nearest valid position within this radius [m] (move_base's planner tolerance); 0: refused.
-  double goal_search_radius{0.0};
+  double goal_search_radius{0.3};
 
   // RRT* (Karaman & Frazzoli 2011) as OMPL implements it.
   double goal_bias{0.05};          ///< probability of sampling the goal
   double range{3.0};               ///< maximum extension length [m]
   double rewire_factor{1.1};       ///< k_rrt = rewire_factor * k_rrt*
-  int max_iterations{1000};        ///< termination: iterations ...
-  double time_budget{0.5};         ///< ... or time [s], whichever comes first
+  int max_iterations{5000};        ///< termination: iterations ...
+  double time_budget{2.0};         ///< ... or time [s], whichever comes first
   /// Stop as soon as the tree's cost is within this fraction of the Dubins lower bound (0.02 = 2%);
   /// 0 disables early stopping.
   double early_stop_ratio{0.02};
   /// Once a path to the goal exists, stop after this many more iterations (0: never stop early
   /// this way). With a high max_iterations, hard queries keep searching while easy ones do not
   /// spend the whole budget polishing a path that RRT* will barely shorten.
-  int improve_iterations{0};
+  int improve_iterations{300};
   int seed{1};                     ///< RNG seed; the same request with the same seed gives the same tree
 
   // Post-processing.
@@ -74,11 +74,11 @@ struct PlannerParams
   /// the start position (the robot's own first), so a goal behind the robot in a corridor too
   /// narrow for a forward U-turn is still reached; the controller turns to the path's first
   /// heading. 1: only the robot's heading (a pure Dubins vehicle).
-  int start_headings{1};
+  int start_headings{8};
   /// Probability that a sample is drawn near the grid shortest path start -> goal (with the
   /// path's heading) instead of uniformly over the free cells: doors and bends become easy for
   /// the Dubins tree. 0: uniform sampling only (plain RRT*).
-  double guide_bias{0.0};
+  double guide_bias{0.5};
   double path_spacing{0.05};       ///< maximum spacing [m] of the returned poses (half a cell at most)
 
   /// Checks every value; on failure `why` names the parameter and its value.

@@ -2,8 +2,14 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
+#include <type_traits>
+#include <vector>
+
+#include "explorer_core/robot_profile.h"
 
 #include "explorer_mapping/log_odds_mapper.h"
 #include "explorer_mapping/motion_filter.h"
@@ -34,7 +40,87 @@ void loadFrom(const YAML::Node& node, Params& p)
       },
       p);
 }
+
+template <class T>
+std::string text(const T& v)
+{
+  if constexpr (std::is_same_v<T, std::string>)
+    return "'" + v + "'";
+  else
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  }
+}
+
+/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
+std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
+{
+  std::map<std::string, YAML::Node> out;
+  for (const auto& f : files)
+    for (const auto& kv : YAML::LoadFile(f))
+      out[kv.first.as<std::string>()] = kv.second;
+  return out;
+}
+
+/// "key: default D, YAML Y" for every key of Params whose composed YAML value differs from the default.
+template <class Params>
+std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml)
+{
+  Params defaults;
+  std::vector<std::string> out;
+  explorer_mapping::readParams(
+      [&](const char* key, auto& field) {
+        const auto it = yaml.find(key);
+        if (it == yaml.end())
+          return;
+        const auto shipped = it->second.template as<std::decay_t<decltype(field)>>();
+        if (!(shipped == field))
+          out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
+      },
+      defaults);
+  return out;
+}
 }  // namespace
+
+// What the launch files load into the mapper's namespace (the robot profile, then mapping.yaml) is
+// the defaults of its four parameter structs, key for key, with no key that nobody reads: the unit
+// tests and the benchmark, which build the structs without a file, run the shipped configuration.
+TEST(Config, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
+{
+  const std::string dir = CONFIG_DIR;
+  const auto yaml = compose({dir + "/turtlebot2_kobuki.yaml", dir + "/mapping.yaml"});
+  for (const auto& d : defaultsDiffering<MapperParams>(yaml))
+    ADD_FAILURE() << "MapperParams " << d;
+  for (const auto& d : defaultsDiffering<MappingNodeParams>(yaml))
+    ADD_FAILURE() << "MappingNodeParams " << d;
+  for (const auto& d : defaultsDiffering<explorer_mapping::ScanMatcherParams>(yaml))
+    ADD_FAILURE() << "ScanMatcherParams " << d;
+  for (const auto& d : defaultsDiffering<explorer_mapping::MotionFilterParams>(yaml))
+    ADD_FAILURE() << "MotionFilterParams " << d;
+  std::set<std::string> known = keysOf(MapperParams{});
+  for (const auto& keys : {keysOf(MappingNodeParams{}), keysOf(explorer_mapping::ScanMatcherParams{}),
+                           keysOf(explorer_mapping::MotionFilterParams{})})
+    known.insert(keys.begin(), keys.end());
+  explorer_core::RobotProfile profile;  // the profile's other keys serve other nodes
+  profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
+  for (const auto& kv : yaml)
+    EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + mapping.yaml";
+}
+
+TEST(Config, DefaultsCheckFindsADifferingValue)
+{
+  const std::map<std::string, YAML::Node> yaml{{"resolution", YAML::Load("0.1")},
+                                               {"save_path", YAML::Load("/tmp/m")}};
+  const auto mapper = defaultsDiffering<MapperParams>(yaml);
+  ASSERT_EQ(mapper.size(), 1u);
+  EXPECT_EQ(mapper[0], "resolution: default 0.050000000000000003, YAML 0.10000000000000001");
+  const auto node = defaultsDiffering<MappingNodeParams>(yaml);
+  ASSERT_EQ(node.size(), 1u);
+  EXPECT_EQ(node[0], "save_path: default 'map', YAML '/tmp/m'");
+}
 
 TEST(Config, MappingYamlLoadsAndValidates)
 {

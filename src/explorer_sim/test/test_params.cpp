@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
+#include "explorer_core/robot_profile.h"
 #include "explorer_sim/params.h"
 
 using explorer_sim::SimulatorParams;
@@ -28,7 +32,77 @@ std::set<std::string> loadYaml(const std::string& file, SimulatorParams& p)
       p);
   return unknown;
 }
+
+template <class T>
+std::string text(const T& v)
+{
+  if constexpr (std::is_same_v<T, std::string>)
+    return "'" + v + "'";
+  else
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  }
+}
+
+/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
+std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
+{
+  std::map<std::string, YAML::Node> out;
+  for (const auto& f : files)
+    for (const auto& kv : YAML::LoadFile(f))
+      out[kv.first.as<std::string>()] = kv.second;
+  return out;
+}
+
+/// "key: default D, YAML Y" for every SimulatorParams key whose composed YAML value differs.
+std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml, std::set<std::string>& known)
+{
+  SimulatorParams defaults;
+  std::vector<std::string> out;
+  explorer_sim::readParams(
+      [&](const char* key, auto& field) {
+        known.insert(key);
+        const auto it = yaml.find(key);
+        if (it == yaml.end())
+          return;
+        const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
+        if (!(shipped == field))
+          out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
+      },
+      defaults);
+  return out;
+}
 }  // namespace
+
+// What explore_sim.launch, scripted_mapping.launch and simulator.launch load into the simulator's
+// namespace (the robot profile, then sim.yaml) is the SimulatorParams defaults, key for key, with no
+// key that nobody reads: the unit tests and sim_bench, which build SimulatorParams{}, simulate the
+// shipped robot. (The launch files then set world, start pose, speed and seed per run.)
+TEST(Params, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
+{
+  const auto yaml = compose({PROFILE_CONFIG, SIM_CONFIG});
+  std::set<std::string> known;
+  for (const auto& d : defaultsDiffering(yaml, known))
+    ADD_FAILURE() << "SimulatorParams " << d;
+  explorer_core::RobotProfile profile;  // the profile's other keys serve other nodes
+  profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
+  for (const auto& kv : yaml)
+    EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + sim.yaml";
+}
+
+TEST(Params, DefaultsCheckFindsADifferingValue)
+{
+  const std::map<std::string, YAML::Node> yaml{{"laser_beams", YAML::Load("720")},
+                                               {"odom_origin", YAML::Load("start")}};
+  std::set<std::string> known;
+  const auto found = defaultsDiffering(yaml, known);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0], "odom_origin: default 'world', YAML 'start'");
+  EXPECT_EQ(found[1], "laser_beams: default 360, YAML 720");
+}
 
 TEST(Params, ShippedConfigsLoadAndValidate)
 {

@@ -29,6 +29,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>yaml-cpp</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

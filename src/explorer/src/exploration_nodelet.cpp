@@ -27,6 +27,7 @@
 #include "explorer/escape.h"
 #include "explorer/exploration_loop.h"
 #include "explorer/exploration_report.h"
+#include "explorer/node_params.h"
 #include "explorer/polygon.h"
 #include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
@@ -118,33 +119,19 @@ private:
   bool loadParams(ros::NodeHandle& pnh)
   {
     LoopParams& p = loop_params_;
-    pnh.param("blacklist_radius", p.blacklist_radius, p.blacklist_radius);
-    pnh.param("blacklist_duration", p.blacklist_duration, p.blacklist_duration);
-    pnh.param("progress_timeout", p.progress_timeout, p.progress_timeout);
-    pnh.param("min_progress", p.min_progress, p.min_progress);
-    pnh.param("frontier_match_radius", p.frontier_match_radius, p.frontier_match_radius);
-    pnh.param("switch_margin", p.switch_margin, p.switch_margin);
-    pnh.param("min_switch_interval", p.min_switch_interval, p.min_switch_interval);
-    pnh.param("max_time", p.max_time, p.max_time);
-    pnh.param("max_consecutive_failures", p.max_consecutive_failures, p.max_consecutive_failures);
-    pnh.param("exhausted_radius", p.exhausted_radius, p.exhausted_radius);
-    pnh.param("blacklist_retries", p.blacklist_retries, p.blacklist_retries);
-    pnh.param("unreachable_retries", p.unreachable_retries, p.unreachable_retries);
-    pnh.param("min_gain_area", p.min_gain_area, p.min_gain_area);
-    pnh.param("stall_timeout", p.stall_timeout, p.stall_timeout);
-    pnh.param("max_stalls", p.max_stalls, p.max_stalls);
-    pnh.param("switch_back_block", p.switch_back_block, p.switch_back_block);
-    pnh.param("reached_radius", p.reached_radius, p.reached_radius);
-    pnh.param("min_frontier_gain", p.min_frontier_gain, p.min_frontier_gain);
-    pnh.param("rate", rate_, 2.0);
-    pnh.param("autostart", autostart_, true);
-    pnh.param("return_to_start", return_to_start_, false);
-    pnh.param<std::string>("results_dir", results_dir_, "");
-    pnh.param<std::string>("map_frame", map_frame_, explorer_core::defaultRobotProfile().map_frame);
-    pnh.param<std::string>("base_frame", base_frame_, explorer_core::defaultRobotProfile().base_frame);
-    pnh.param("robot_radius", robot_radius_, explorer_core::defaultRobotProfile().robot_radius);
-    pnh.param("recovery", recovery_enabled_, true);
-    pnh.param("checkpoint_period", checkpoint_period_, 30.0);
+    auto get = [&](const char* key, auto& field) { pnh.param(key, field, field); };
+    forEachParam(p, get);
+    ExplorationNodeParams node;
+    node.load(get);
+    rate_ = node.rate;
+    autostart_ = node.autostart;
+    return_to_start_ = node.return_to_start;
+    results_dir_ = node.results_dir;
+    map_frame_ = node.map_frame;
+    base_frame_ = node.base_frame;
+    robot_radius_ = node.robot_radius;
+    recovery_enabled_ = node.recovery;
+    checkpoint_period_ = node.checkpoint_period;
     if (!(checkpoint_period_ >= 0.0))
     {
       NODELET_ERROR("explorer: refusing parameters: checkpoint_period %g must be >= 0 (0: off)", checkpoint_period_);

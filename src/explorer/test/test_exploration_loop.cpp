@@ -28,6 +28,15 @@ LoopInputs ready(double now, std::vector<FrontierGoal> frontiers, GoalStatus sta
   return in;
 }
 
+/// The LoopParams these tests were written with: the struct defaults of then (frontier_match_radius
+/// 0.75 m; the default is now config/explorer.yaml's 1.0 m, issue #12).
+LoopParams testParams()
+{
+  LoopParams p;
+  p.frontier_match_radius = 0.75;
+  return p;
+}
+
 const FrontierGoal kA{Pose2D{3, 0, 0}, 3.0};
 const FrontierGoal kB{Pose2D{0, 5, 0}, 5.0};
 const FrontierGoal kC{Pose2D{-8, 0, 0}, 8.0};
@@ -35,7 +44,7 @@ const FrontierGoal kC{Pose2D{-8, 0, 0}, 8.0};
 
 TEST(ExplorationLoop, WaitsForMapPoseAndFrontiersThenSendsTheBestGoal)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   LoopInputs in;
   in.now = 0.0;
   EXPECT_FALSE(loop.step(in).send_goal);
@@ -54,7 +63,7 @@ TEST(ExplorationLoop, WaitsForMapPoseAndFrontiersThenSendsTheBestGoal)
 
 TEST(ExplorationLoop, SuccessClearsTheBlacklistNearbyAndTakesTheNextFrontier)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   const auto cmd = loop.step(ready(5.0, {kB, kC}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
   ASSERT_TRUE(cmd.clear_blacklist_near);
@@ -66,7 +75,7 @@ TEST(ExplorationLoop, SuccessClearsTheBlacklistNearbyAndTakesTheNextFrontier)
 
 TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   // The frontier node still ranks A first (it does not know yet): the loop must skip it itself.
   const auto cmd = loop.step(ready(1.0, {kA, kB}, GoalStatus::kPlanFailed));
@@ -77,12 +86,12 @@ TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
   EXPECT_EQ(loop.failures(), 1u);
   EXPECT_EQ(loop.lastFailure(), Outcome::kPlannerFailed);
   EXPECT_EQ(loop.activeBlacklist(1.0), 1u);
-  EXPECT_EQ(loop.activeBlacklist(1.0 + LoopParams{}.blacklist_duration + 1.0), 0u);
+  EXPECT_EQ(loop.activeBlacklist(1.0 + testParams().blacklist_duration + 1.0), 0u);
 }
 
 TEST(ExplorationLoop, OnlyFailedFrontiersLeftAreRetriedThenAllBlacklisted)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.blacklist_retries = 1;
   ExplorationLoop loop{p};
   loop.step(ready(0.0, {kA}));
@@ -106,7 +115,7 @@ TEST(ExplorationLoop, OnlyFailedFrontiersLeftAreRetriedThenAllBlacklisted)
 
 TEST(ExplorationLoop, CompleteWhenTheFailedFrontiersWereExploredAfterAll)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   loop.step(ready(1.0, {kA, kB}, GoalStatus::kBlocked));  // A blacklisted, B sent
   // B reached; no frontier at all is left, A's included: complete, although A's entry is active.
@@ -118,7 +127,7 @@ TEST(ExplorationLoop, CompleteWhenTheFailedFrontiersWereExploredAfterAll)
 
 TEST(ExplorationLoop, AllBlacklistedWhenTheFrontierNodeHoldsBlacklistedOnes)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.blacklist_retries = 0;
   ExplorationLoop loop{p};
   LoopInputs in = ready(0.0, {});
@@ -132,7 +141,7 @@ TEST(ExplorationLoop, UnreachableFrontiersGetAFreshLookAndAnEscapeBeforeCompleti
   // The robot stands in a door where the dilated map closes: the frontier node calls the two
   // frontiers left unreachable. Not complete yet: a wait for fresh frontiers, an escape move, a
   // wait again; a frontier reachable again is a goal, and only a standing verdict completes.
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA}));
   LoopInputs in = ready(5.0, {}, GoalStatus::kSucceeded, Pose2D{3, 0, 0});
   in.unreachable_frontiers = 2;
@@ -166,7 +175,7 @@ TEST(ExplorationLoop, UnreachableFrontiersGetAFreshLookAndAnEscapeBeforeCompleti
   EXPECT_EQ(loop.outcome(), Outcome::kComplete);
 
   // With no retries the verdict stands after the fresh look alone.
-  LoopParams p;
+  LoopParams p = testParams();
   p.unreachable_retries = 0;
   ExplorationLoop quick{p};
   in = ready(0.0, {});
@@ -187,7 +196,7 @@ TEST(ExplorationLoop, DrivingRoundAWallTowardsTheGoalIsProgress)
 {
   // The goal lies 3 m away behind a wall; the path round it first leads away. The straight-line
   // distance grows for 40 s while the frontier node's path distance shrinks: progress, no failure.
-  LoopParams p;
+  LoopParams p = testParams();
   ExplorationLoop loop{p};
   FrontierGoal a = kA;
   a.path_distance = 12.0;
@@ -209,7 +218,7 @@ TEST(ExplorationLoop, DrivingRoundAWallTowardsTheGoalIsProgress)
 
 TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.max_consecutive_failures = 2;
   ExplorationLoop loop{p};
   loop.step(ready(0.0, {kA, kB, kC}));
@@ -222,7 +231,7 @@ TEST(ExplorationLoop, TooManyConsecutiveFailuresFail)
 
 TEST(ExplorationLoop, NoProgressWithinTheTimeoutGivesUpOnTheGoal)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 10.0;
   ExplorationLoop loop{p};
   loop.step(ready(0.0, {kA, kB}));
@@ -246,7 +255,7 @@ TEST(ExplorationLoop, NoProgressWithinTheTimeoutGivesUpOnTheGoal)
 
 TEST(ExplorationLoop, VanishedFrontierMeansANewGoalWithoutBlame)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   const auto cmd = loop.step(ready(2.0, {kB, kC}, GoalStatus::kActive, Pose2D{1, 0, 0}));
   EXPECT_TRUE(cmd.blacklist.empty());
@@ -257,7 +266,7 @@ TEST(ExplorationLoop, VanishedFrontierMeansANewGoalWithoutBlame)
 
 TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.switch_margin = 1.0;
   p.min_switch_interval = 5.0;
   ExplorationLoop loop{p};
@@ -279,14 +288,14 @@ TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
 TEST(ExplorationLoop, CompletionOutcomes)
 {
   {
-    ExplorationLoop loop{LoopParams{}};
+    ExplorationLoop loop{testParams()};
     const auto cmd = loop.step(ready(0.0, {}));
     EXPECT_TRUE(cmd.finished);
     EXPECT_EQ(loop.outcome(), Outcome::kNoFrontiers);
     EXPECT_EQ(loop.state(), LoopState::kComplete);
   }
   {
-    ExplorationLoop loop{LoopParams{}};
+    ExplorationLoop loop{testParams()};
     loop.step(ready(0.0, {kA}));
     const auto cmd = loop.step(ready(9.0, {}, GoalStatus::kSucceeded, Pose2D{3, 0, 0}));
     EXPECT_TRUE(cmd.finished);
@@ -297,7 +306,7 @@ TEST(ExplorationLoop, CompletionOutcomes)
 
 TEST(ExplorationLoop, MaxTimeStopsAndCancels)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.max_time = 100.0;
   ExplorationLoop loop{p};
   loop.step(ready(10.0, {kA}));
@@ -311,7 +320,7 @@ TEST(ExplorationLoop, MaxTimeStopsAndCancels)
 
 TEST(ExplorationLoop, PauseResumeStopRestart)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   loop.pause();
   EXPECT_EQ(loop.state(), LoopState::kPaused);
@@ -330,7 +339,7 @@ TEST(ExplorationLoop, PauseResumeStopRestart)
 
 TEST(ExplorationLoop, KeepsItsGoalWhenThePoseIsBrieflyMissing)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA}));
   LoopInputs no_pose = ready(1.0, {kA}, GoalStatus::kActive);
   no_pose.pose.reset();
@@ -341,7 +350,7 @@ TEST(ExplorationLoop, KeepsItsGoalWhenThePoseIsBrieflyMissing)
 
 TEST(ExplorationLoop, AFrontierStillThereAtAReachedViewpointIsExhausted)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   // A reached; its frontier (a slot seen at a grazing angle) is still reported 0.2 m away.
   const FrontierGoal a_again{Pose2D{3.2, 0, 0}, 0.5};
@@ -355,7 +364,7 @@ TEST(ExplorationLoop, AFrontierStillThereAtAReachedViewpointIsExhausted)
   EXPECT_EQ(loop.outcome(), Outcome::kComplete);
 
   // Off: the same frontier is taken again.
-  LoopParams off;
+  LoopParams off = testParams();
   off.exhausted_radius = 0.0;
   ExplorationLoop plain{off};
   plain.step(ready(0.0, {kA, kB}));
@@ -368,7 +377,7 @@ TEST(ExplorationLoop, NeverResendsTheCurrentGoalWhenTheBestRankedFrontierIsExhau
 {
   // The livelock of issue #10: the frontier node ranks first a frontier the loop has exhausted; a
   // "switch" to it used to select the current goal again, resend it and reset the watchdog.
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 10.0;
   p.min_switch_interval = 0.0;
   ExplorationLoop loop{p};
@@ -397,7 +406,7 @@ TEST(ExplorationLoop, AFrontierUnreachableForAMomentIsNotAVanishedOne)
 {
   // In a doorway the frontier node may call the goal's frontier unreachable for one map (the
   // dilated jambs touch), then reachable again: the goal is kept, not swapped back and forth.
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   ASSERT_DOUBLE_EQ(loop.goal()->x, 3.0);
   LoopInputs in = ready(1.0, {kB}, GoalStatus::kActive, Pose2D{1, 0, 0});
@@ -416,7 +425,7 @@ TEST(ExplorationLoop, AFrontierUnreachableForAMomentIsNotAVanishedOne)
 
 TEST(ExplorationLoop, FrontiersWithNothingToSeeAreNoGoalsAndDoNotKeepItFromCompleting)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   const FrontierGoal sliver{Pose2D{1, 0, 0}, 1.0, 0.2};   // 0.2 m2 to see: below 0.5
   const FrontierGoal room{Pose2D{0, 5, 0}, 5.0, 12.0};
   auto cmd = loop.step(ready(0.0, {sliver, room}));
@@ -427,7 +436,7 @@ TEST(ExplorationLoop, FrontiersWithNothingToSeeAreNoGoalsAndDoNotKeepItFromCompl
   EXPECT_TRUE(cmd.finished);
   EXPECT_EQ(loop.outcome(), Outcome::kComplete);
   // A gain that is not known counts as worth a visit.
-  ExplorationLoop other{LoopParams{}};
+  ExplorationLoop other{testParams()};
   const FrontierGoal unknown_gain{Pose2D{1, 0, 0}, 1.0};
   cmd = other.step(ready(0.0, {unknown_gain}));
   ASSERT_TRUE(cmd.send_goal);
@@ -435,7 +444,7 @@ TEST(ExplorationLoop, FrontiersWithNothingToSeeAreNoGoalsAndDoNotKeepItFromCompl
 
 TEST(ExplorationLoop, DoesNotShuttleBetweenTwoFrontiers)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.switch_margin = 1.0;
   p.min_switch_interval = 5.0;
   p.switch_back_block = 60.0;
@@ -467,7 +476,7 @@ TEST(ExplorationLoop, DoesNotShuttleBetweenTwoFrontiers)
 
 TEST(ExplorationLoop, ALateSuccessWithTheRobotElsewhereIsNoVisit)
 {
-  ExplorationLoop loop{LoopParams{}};
+  ExplorationLoop loop{testParams()};
   loop.step(ready(0.0, {kA, kB}));
   // "Succeeded" arrives while the robot is still 2 m from A: A is not exhausted ...
   auto cmd = loop.step(ready(2.0, {kA, kB}, GoalStatus::kSucceeded, Pose2D{1, 0, 0}));
@@ -481,7 +490,7 @@ TEST(ExplorationLoop, ALateSuccessWithTheRobotElsewhereIsNoVisit)
 
 TEST(ExplorationLoop, NewlyKnownAreaIsProgress)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 10.0;
   ExplorationLoop loop{p};
   loop.step(ready(0.0, {kA, kB}));
@@ -508,7 +517,7 @@ TEST(ExplorationLoop, NewlyKnownAreaIsProgress)
 
 TEST(ExplorationLoop, ComingBackToAPlaceIsNoProgress)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 10.0;
   p.min_switch_interval = 0.0;
   ExplorationLoop loop{p};
@@ -533,7 +542,7 @@ TEST(ExplorationLoop, ComingBackToAPlaceIsNoProgress)
 
 TEST(ExplorationLoop, StallsAreRecoveredThenEndTheExplorationAsStalled)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 1000.0;  // only the loop-level detector acts here
   p.stall_timeout = 20.0;
   p.max_stalls = 2;
@@ -571,7 +580,7 @@ TEST(ExplorationLoop, StallsAreRecoveredThenEndTheExplorationAsStalled)
 
 TEST(ExplorationLoop, ProgressResetsTheStallCount)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   p.progress_timeout = 1000.0;
   p.stall_timeout = 20.0;
   p.max_stalls = 1;
@@ -596,7 +605,7 @@ TEST(ExplorationLoop, ProgressResetsTheStallCount)
 
 TEST(LoopParams, ValidationNamesTheValue)
 {
-  LoopParams p;
+  LoopParams p = testParams();
   std::string why;
   EXPECT_TRUE(p.validate(&why)) << why;
   p.progress_timeout = -1.0;

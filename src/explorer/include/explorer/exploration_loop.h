@@ -86,7 +86,7 @@ struct LoopParams
   /// [s] a goal given up for a better one is not switched back to voluntarily for this long (two
   /// frontiers whose costs cross as the robot turns must not make it shuttle between them).
   double switch_back_block{60.0};
-  double frontier_match_radius{0.75};  ///< [m]: the current goal's frontier still exists if one lies this close
+  double frontier_match_radius{1.0};   ///< [m]: the current goal's frontier still exists if one lies this close
   double switch_margin{1.0};           ///< cost units a new frontier must beat the current one by
   double min_switch_interval{5.0};     ///< [s] between voluntary goal switches
   double max_time{0.0};                ///< [s] of exploration; 0 = no limit
@@ -116,6 +116,31 @@ struct LoopParams
 
   bool validate(std::string* why) const;
 };
+
+/// Calls `get(key, field)` for every LoopParams field (key = field name, config/explorer.yaml): the
+/// one key list of the nodelet's rosparam reader and the config test's YAML reader.
+template <class Get>
+void forEachParam(LoopParams& p, Get&& get)
+{
+  get("blacklist_radius", p.blacklist_radius);
+  get("blacklist_duration", p.blacklist_duration);
+  get("progress_timeout", p.progress_timeout);
+  get("min_progress", p.min_progress);
+  get("frontier_match_radius", p.frontier_match_radius);
+  get("switch_margin", p.switch_margin);
+  get("min_switch_interval", p.min_switch_interval);
+  get("max_time", p.max_time);
+  get("max_consecutive_failures", p.max_consecutive_failures);
+  get("exhausted_radius", p.exhausted_radius);
+  get("blacklist_retries", p.blacklist_retries);
+  get("unreachable_retries", p.unreachable_retries);
+  get("min_gain_area", p.min_gain_area);
+  get("stall_timeout", p.stall_timeout);
+  get("max_stalls", p.max_stalls);
+  get("switch_back_block", p.switch_back_block);
+  get("reached_radius", p.reached_radius);
+  get("min_frontier_gain", p.min_frontier_gain);
+}
 
 /// Everything the loop looks at in one step.
 struct LoopInputs

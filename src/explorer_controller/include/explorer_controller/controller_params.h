@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "explorer_core/robot_profile.h"
+
 namespace explorer_controller
 {
 /**
@@ -14,12 +16,12 @@ namespace explorer_controller
  */
 struct ControllerParams
 {
-  // Robot profile.
-  double robot_radius{0.177};
-  double max_linear_velocity{0.5};
-  double max_angular_velocity{2.0};
-  double max_linear_acceleration{1.0};
-  double max_angular_acceleration{3.0};
+  // Robot profile (defaults: explorer_core::RobotProfile).
+  double robot_radius{explorer_core::defaultRobotProfile().robot_radius};
+  double max_linear_velocity{explorer_core::defaultRobotProfile().max_linear_velocity};
+  double max_angular_velocity{explorer_core::defaultRobotProfile().max_angular_velocity};
+  double max_linear_acceleration{explorer_core::defaultRobotProfile().max_linear_acceleration};
+  double max_angular_acceleration{explorer_core::defaultRobotProfile().max_angular_acceleration};
 
   // Pure pursuit (Coulter 1992) with a speed-scaled lookahead (Nav2 Regulated Pure Pursuit).
   double desired_linear_velocity{0.3};  ///< cruise speed, <= max_linear_velocity
@@ -194,6 +196,34 @@ void forEachParam(ControllerParams& p, F&& f)
   f("recovery_collision_margin", p.recovery_collision_margin);
   f("recovery_velocity", p.recovery_velocity);
   f("recovery_approach_tolerance", p.recovery_approach_tolerance);
+}
+
+/**
+ * The controller nodelet's own keys (config/controller.yaml's last block; frames from the robot
+ * profile). `global_frame`, when set, overrides map_frame (the nodelet reads it after this).
+ */
+struct ControllerNodeParams
+{
+  std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
+  std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
+  double control_rate{20.0};  ///< [Hz] cmd_vel and status
+  double odom_timeout{0.5};   ///< [s] older odometry: stop
+  double scan_timeout{0.5};   ///< [s] older scan: stop (when require_scan)
+  bool require_scan{true};    ///< refuse to drive without a recent scan
+  bool use_map{false};        ///< subscribe `map` for the collision check
+};
+
+/// Calls `f(name, field)` for every ControllerNodeParams key.
+template <class F>
+void forEachParam(ControllerNodeParams& p, F&& f)
+{
+  f("map_frame", p.map_frame);
+  f("base_frame", p.base_frame);
+  f("control_rate", p.control_rate);
+  f("odom_timeout", p.odom_timeout);
+  f("scan_timeout", p.scan_timeout);
+  f("require_scan", p.require_scan);
+  f("use_map", p.use_map);
 }
 
 }  // namespace explorer_controller

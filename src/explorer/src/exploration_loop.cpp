@@ -270,6 +270,10 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       {
         ++blacklist_clears_;
         blacklist_.clear();
+        // A deliberate retry is a fresh attempt: the closest approach of the earlier ones is
+        // forgotten, or a robot that comes back from across the building could never make
+        // progress towards a place it once stood near (coarse_rooms, seed 2: all_blacklisted).
+        visited_.clear();
         cmd.clear_blacklist_all = true;
         retry_wait_until_ = in.now + kFreshFrontiersWait;
         return cmd;

@@ -113,6 +113,34 @@ TEST(ExplorationLoop, OnlyFailedFrontiersLeftAreRetriedThenAllBlacklisted)
   EXPECT_EQ(loop.outcome(), Outcome::kAllBlacklisted);
 }
 
+TEST(ExplorationLoop, ARetryAfterTheBlacklistIsClearedIsAFreshAttempt)
+{
+  // A is approached to 1 m, then no progress: blacklisted. When only A is left it is tried again,
+  // by then from 8 m away. Driving towards it is progress, although the robot is still farther
+  // than it once was.
+  LoopParams p = testParams();
+  p.blacklist_retries = 1;
+  ExplorationLoop loop{p};
+  ASSERT_TRUE(loop.step(ready(0.0, {kA})).send_goal);
+  loop.step(ready(0.5, {kA}, GoalStatus::kActive));
+  loop.step(ready(10.0, {kA}, GoalStatus::kActive, Pose2D{2, 0, 0}));
+  auto cmd = loop.step(ready(36.0, {kA}, GoalStatus::kActive, Pose2D{2, 0, 0}));
+  ASSERT_TRUE(cmd.cancel_goal) << "no progress for 26 s";
+  ASSERT_EQ(loop.failures(), 1u);
+  if (!cmd.clear_blacklist_all)
+    cmd = loop.step(ready(37.0, {kA}, GoalStatus::kNone, Pose2D{-5, 0, 0}));
+  ASSERT_TRUE(cmd.clear_blacklist_all);
+  cmd = loop.step(ready(41.0, {kA}, GoalStatus::kNone, Pose2D{-5, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.0);
+  for (int i = 1; i <= 5; ++i)  // 1 m closer every 10 s, from 8 m to 3 m away
+  {
+    cmd = loop.step(ready(41.0 + 10.0 * i, {kA}, GoalStatus::kActive, Pose2D{-5.0 + i, 0, 0}));
+    EXPECT_FALSE(cmd.cancel_goal) << "failed at " << 41.0 + 10.0 * i << " s, " << 8 - i << " m away";
+  }
+  EXPECT_EQ(loop.failures(), 1u);
+}
+
 TEST(ExplorationLoop, CompleteWhenTheFailedFrontiersWereExploredAfterAll)
 {
   ExplorationLoop loop{testParams()};

@@ -6,8 +6,8 @@
 free_max: 25
 occupied_min: 65
 
-# Detection: a free cell with an unknown neighbour (4 or 8) is a frontier cell; obstacles dilated
-# by robot_radius + inflation_margin; a cluster needs a cell outside the dilated obstacles.
+# Detection: obstacles dilated by robot_radius + inflation_margin; a free cell with an unknown
+# neighbour (4 or 8) outside the dilated obstacles is a frontier cell.
 inflation_margin: 0.04       # [m] = the planner's narrow_safety_margin: a frontier is reachable when
                              # the planner can get there at all (through a 0.5 m door too)
 neighbourhood: 8

@@ -106,7 +106,7 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   {
     const uint64_t f = fr[k];
     const uint64_t infl = inflated[k];
-    fo[k] = f & (same[k] | above[k] | below[k]);
+    fo[k] = f & (same[k] | above[k] | below[k]) & ~infl;
     co[k] = f & ~infl;
     dout[k] = f & infl;
   }
@@ -201,12 +201,6 @@ void FrontierDetector::emitComponent(std::vector<Cell>& cells, uint32_t key, std
   // The size threshold is a length: cells x resolution, independent of the map's resolution.
   const double min_cells = params_.min_frontier_length / geometry_.resolution;
   if (static_cast<double>(cells.size()) < min_cells - 1e-9)
-    return;
-  // Frontier cells inside the dilated obstacles count towards the length (the frontier across a
-  // 0.5 m door is mostly within the robot's radius of its jambs), but a component with no clear
-  // cell lies wholly inside them: unknown cells of a wall (gaps of a wall seen at a grazing angle),
-  // or a slot narrower than the robot. No goal.
-  if (std::none_of(cells.begin(), cells.end(), [&](const Cell& c) { return test(clear_, bit(c.x, c.y)); }))
     return;
   splitAndEmit(cells, out);
   keys.resize(out.size(), key);

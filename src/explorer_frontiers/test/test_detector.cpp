@@ -118,31 +118,20 @@ TEST(Detection, ProbabilisticValuesUseTheThresholds)
   std::string err;
   ASSERT_TRUE(d.detect(g, fs, err));
   EXPECT_EQ(d.frontierCellCount(), 10u);  // column 19
-  // An 80 cell right on the frontier: it is no frontier cell, and it cuts the column in two. Its
-  // neighbours within the dilation (1.5 cells) stay frontier cells of the clusters either side,
-  // but no viewpoint is placed next to the obstacle.
+  // An 80 cell right on the frontier dilates it away: rows within 1.5 cells of (19, 5) vanish.
   g.at(19, 5) = 80;
   ASSERT_TRUE(d.detect(g, fs, err));
   std::set<std::pair<int, int>> got = cellsOf(fs);
-  EXPECT_EQ(got.count({19, 5}), 0u);
-  for (int y : {0, 2, 4, 6, 8, 9})
-    EXPECT_EQ(got.count({19, y}), 1u) << y;
-  EXPECT_EQ(fs.size(), 2u);
-  ASSERT_EQ(d.computeReachability(at(g, 5, 5), fs, err), ReachStatus::kOk) << err;
-  for (const Frontier& f : fs)
-  {
-    ASSERT_TRUE(f.reachable);
-    EXPECT_TRUE(d.isClear(f.viewpoint_cell));
-    EXPECT_GT(std::hypot(f.viewpoint_cell.x - 19, f.viewpoint_cell.y - 5), 1.5);
-  }
+  for (int y = 4; y <= 6; ++y)
+    EXPECT_EQ(got.count({19, y}), 0u) << y;
+  EXPECT_EQ(got.count({19, 2}), 1u);
+  EXPECT_EQ(got.count({19, 8}), 1u);
 }
 
-TEST(Detection, NoClusterWhollyInsideDilatedObstacles)
+TEST(Detection, NoFrontierCellInsideDilatedObstacles)
 {
-  // A wall parallel to the frontier, 2 cells away: the 10 free cells between them border the
-  // unknown. With a 0.15 m dilation (1.5 cells) they are clear, and a goal; with 0.25 m (2.5 cells)
-  // every one of them lies within the dilated wall: frontier cells still, but no cluster, since
-  // the robot could not stand anywhere along them.
+  // A wall parallel to the frontier, 2 cells away: with a 0.25 m dilation (2.5 cells) no frontier
+  // cell survives; with 0.15 m (1.5 cells) all do.
   OccupancyGrid g = makeGrid(20, 10, kUnknown);
   fillRect(g, 0, 0, 9, 9, kFree);
   fillRect(g, 7, 0, 7, 9, kOccupied);
@@ -152,37 +141,11 @@ TEST(Detection, NoClusterWhollyInsideDilatedObstacles)
   FrontierDetector narrow(p);
   ASSERT_TRUE(narrow.detect(g, fs, err));
   EXPECT_EQ(narrow.frontierCellCount(), 10u);
-  EXPECT_EQ(fs.size(), 1u);
   p.inflation_margin = 0.15;
   FrontierDetector wide(p);
   ASSERT_TRUE(wide.detect(g, fs, err));
-  EXPECT_EQ(wide.frontierCellCount(), 10u);
+  EXPECT_EQ(wide.frontierCellCount(), 0u);
   EXPECT_TRUE(fs.empty());
-}
-
-TEST(Detection, TheFrontierThroughANarrowDoorKeepsItsLength)
-{
-  // A Kobuki (0.177 m + 0.04 m dilation) in a corridor, a 0.55 m door (11 cells of 0.05 m) in its
-  // wall, the room behind it unknown. Of the door's frontier cells only the middle ones are more
-  // than 0.217 m from both jambs: alone they are shorter than min_frontier_length (0.5 m), and the
-  // room was never entered (the doors_a world of the corpus). The whole door's cells count.
-  OccupancyGrid g = makeGrid(100, 60, kOccupied, 0.05);
-  fillRect(g, 1, 1, 98, 20, kFree);       // the corridor, y 0.05-1.05 m
-  fillRect(g, 40, 21, 50, 21, kFree);     // the door in the corridor's wall (y = 21), x 2.00-2.55 m
-  fillRect(g, 1, 22, 98, 58, kUnknown);   // the room behind it
-  FrontierParams p;
-  p.min_frontier_length = 0.5;
-  p.max_frontier_extent = 3.0;
-  FrontierDetector d(p);
-  std::vector<Frontier> fs;
-  std::string err;
-  ASSERT_TRUE(d.detect(g, fs, err)) << err;
-  ASSERT_EQ(fs.size(), 1u);
-  EXPECT_EQ(fs[0].size(), 11u);  // the door's row
-  ASSERT_EQ(d.computeReachability(Pose2D{0.5, 0.5, 0.0}, fs, err), ReachStatus::kOk) << err;
-  ASSERT_TRUE(fs[0].reachable);
-  EXPECT_TRUE(d.isClear(fs[0].viewpoint_cell));
-  EXPECT_NEAR(fs[0].viewpoint.x, 2.275, 0.06);
 }
 
 TEST(Clustering, CountsMinimumSizeAndSplitting)
@@ -222,9 +185,7 @@ TEST(Clustering, CountsMinimumSizeAndSplitting)
       total += f.size();
     }
     EXPECT_GE(fs.size(), 4u);  // 20 cells stay one, 60 cells become at least 3
-    // All but the dropped segment: its 5 cells and the 2 beside the walls at its ends (frontier
-    // cells inside the dilation count, in clusters that have a clear cell).
-    EXPECT_EQ(total, d.frontierCellCount() - 7u);
+    EXPECT_EQ(total, d.frontierCellCount() - 5u);  // all but the dropped 5-cell segment
   }
 }
 

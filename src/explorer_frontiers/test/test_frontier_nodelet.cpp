@@ -122,10 +122,9 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   EXPECT_GE(left, 1u);
   EXPECT_GE(right, 1u);
   EXPECT_LT(fa->frontiers[0].centroid.x, 3.0);
-  // Row 53, x 1..58 and 61..118: every free cell of the row. Those within 0.217 m of a wall
-  // (config/frontiers.yaml: robot_radius 0.177 + inflation_margin 0.04 = 4.3 cells) count too,
-  // since each row's cluster has clear cells.
-  EXPECT_EQ(fa->frontier_cells, 116u);
+  // Row 53, x 5..54 and 65..114: 4 cells clear of each wall (config/frontiers.yaml: robot_radius
+  // 0.177 + inflation_margin 0.04 = 0.217 m = 4.3 cells).
+  EXPECT_EQ(fa->frontier_cells, 100u);
 
   ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
   ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
@@ -184,7 +183,7 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   EXPECT_EQ(g.response.frontiers.selected, 0);
 
   // The same map with the middle wall opened (same geometry: updated where it changed): one
-  // frontier row across both rooms, x 1..118, and every frontier now reachable.
+  // frontier row across both rooms, x 6..113, and every frontier now reachable.
   nav_msgs::OccupancyGrid opened = makeMap();
   for (int y = 1; y < 54; ++y)
     for (int x = 59; x <= 60; ++x)
@@ -199,11 +198,11 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   {
     ros::WallDuration(0.1).sleep();
     std::lock_guard<std::mutex> lock(mutex_);
-    if (last_ && last_->frontier_cells != 116u)
+    if (last_ && last_->frontier_cells != 100u)
       after = last_;
   }
   ASSERT_TRUE(after) << "no FrontierArray for the changed map";
-  EXPECT_EQ(after->frontier_cells, 118u);  // x 1..118
+  EXPECT_EQ(after->frontier_cells, 110u);  // x 5..114
   ASSERT_FALSE(after->frontiers.empty());
   for (const auto& f : after->frontiers)
     EXPECT_TRUE(f.reachable) << "frontier at x " << f.centroid.x;

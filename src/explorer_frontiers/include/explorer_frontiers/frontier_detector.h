@@ -104,18 +104,16 @@ const char* toString(ReachStatus s);
  *
  *  1. Detection. A frontier cell is a free cell with at least one unknown neighbour (4- or
  *     8-neighbourhood), i.e. the cells a convolution with a 3x3 kernel over the unknown mask marks,
- *     restricted to free cells. Free, unknown and occupied come from the thresholds, so
- *     probabilistic SLAM maps work (12 is free). Cells within robot_radius + inflation_margin of
- *     an obstacle (the dilated obstacles) are frontier cells too, but a cluster needs at least one
- *     cell outside them (a clear cell, where the robot can stand): a door's frontier counts at its
- *     full width, while a cluster wholly against a wall is dropped.
+ *     restricted to free cells. A cell within robot_radius + inflation_margin of an obstacle (the
+ *     dilated obstacles) is never a frontier cell: the robot could not stand there. Free, unknown
+ *     and occupied come from the thresholds, so probabilistic SLAM maps work (12 is free).
  *  2. Clustering. 8-connected components of frontier cells, with size, bounding box and centroid.
- *     Clusters shorter than min_frontier_length [m], or without a clear cell, are dropped; clusters whose bounding
+ *     Clusters shorter than min_frontier_length [m] are noise and dropped; clusters whose bounding
  *     box diagonal exceeds max_frontier_extent are cut into equal lengths along their principal
  *     axis (again where a piece still does not fit), so a long corridor frontier gives several goals.
- *  3. Viewpoint. The median cell along the cluster's principal axis. Once reachability is known,
- *     one that is unreachable or inside the dilated obstacles is replaced by the nearest reachable
- *     clear cell within viewpoint_search_radius. The heading faces the
+ *  3. Viewpoint. The median cell along the cluster's principal axis. It is free and outside the
+ *     dilated obstacles by construction; once reachability is known, an unreachable one is
+ *     replaced by the nearest reachable cell within viewpoint_search_radius. The heading faces the
  *     unknown side of the frontier.
  *  4. Reachability. One wavefront (Dijkstra with 8-neighbour steps of 1 and sqrt(2) cells,
  *     bucket queue) from the clear cells under the robot's footprint over the free cells outside

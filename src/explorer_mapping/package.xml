@@ -30,6 +30,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>std_msgs</test_depend>
   <test_depend>explorer_sim</test_depend>
 

@@ -114,6 +114,7 @@ private:
     // The filter holds each scan until tf can place its frame in pose_frame_ at the scan's stamp,
     // which is what makes bag playback (tf slightly behind the scans) work.
     scan_sub_.subscribe(nh, kScanTopic, static_cast<uint32_t>(params_.scan_queue_size));
+    scan_sub_.registerCallback(&MappingNodelet::checkScanFrame, this);
     filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(
         scan_sub_, *tf_, pose_frame_, static_cast<uint32_t>(params_.scan_queue_size), nh);
     filter_->registerCallback(&MappingNodelet::scanCallback, this);
@@ -206,6 +207,26 @@ private:
                             "mapping: scan at %.3f has no usable beam (%d NaN or below range_min %.3f, %d without "
                             "return)",
                             msg->header.stamp.toSec(), stats.invalid, msg->range_min, stats.no_return_skipped);
+  }
+
+  // The filter holds a scan until tf can place its frame; one in a frame that tf has never heard
+  // of would wait there silently. Said here, as each scan arrives.
+  void checkScanFrame(const sensor_msgs::LaserScan::ConstPtr& msg)
+  {
+    if (!tf_->_frameExists(pose_frame_))
+      return;
+    // At start-up the robot's static transforms can come a moment after odometry: no warning
+    // within 2 s of the first scan that found pose_frame_ in tf.
+    const ros::WallTime now = ros::WallTime::now();
+    if (tf_known_since_.isZero())
+      tf_known_since_ = now;
+    const std::string& frame = msg->header.frame_id;
+    if (frame.empty() || tf_->_frameExists(frame) || (now - tf_known_since_).toSec() < 2.0)
+      return;
+    NODELET_WARN_THROTTLE(kWarnPeriod,
+                          "mapping: scan at %.3f is in frame '%s', which tf has never heard of (it knows '%s'): "
+                          "held until a transform to it arrives, and never integrated without one",
+                          msg->header.stamp.toSec(), frame.c_str(), pose_frame_.c_str());
   }
 
   void tfFailure(const sensor_msgs::LaserScan::ConstPtr& msg, tf2_ros::FilterFailureReason reason)
@@ -301,6 +322,7 @@ private:
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  ros::WallTime tf_known_since_;  ///< first scan with pose_frame_ known to tf (checkScanFrame)
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> filter_;
   ros::Publisher map_pub_;
   ros::Publisher metadata_pub_;

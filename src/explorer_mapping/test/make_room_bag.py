@@ -153,6 +153,21 @@ def write_bag(path, seed=1):
                 bad.range_min, bad.range_max = s.range_min, s.range_max
                 bad.ranges = ranges[:100]  # size mismatch: must be dropped with a warning
                 bag.write('/scan', bad, s.header.stamp + rospy.Duration(0.002))
+            if k == n_scans // 4:
+                empty = LaserScan()  # 0 beams, as a driver that lost its device sends
+                empty.header = s.header
+                empty.angle_min, empty.angle_max, empty.angle_increment = s.angle_min, s.angle_max, s.angle_increment
+                empty.range_min, empty.range_max = s.range_min, s.range_max
+                bag.write('/scan', empty, s.header.stamp + rospy.Duration(0.002))
+            if k == 3 * n_scans // 4:
+                stranger = LaserScan()  # a frame nobody publishes a transform for
+                stranger.header.stamp = s.header.stamp
+                stranger.header.frame_id = 'nonexistent_laser'
+                stranger.angle_min, stranger.angle_max = s.angle_min, s.angle_max
+                stranger.angle_increment, stranger.range_min, stranger.range_max = (
+                    s.angle_increment, s.range_min, s.range_max)
+                stranger.ranges = [0.5] * BEAMS  # a wall all round: would ruin the map if integrated
+                bag.write('/scan', stranger, s.header.stamp + rospy.Duration(0.002))
             # Recorded a little after the stamp, as a driver's message would be.
             bag.write('/scan', s, s.header.stamp + rospy.Duration(0.005))
     return path

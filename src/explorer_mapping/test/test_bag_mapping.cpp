@@ -9,6 +9,7 @@
 #include <nav_msgs/MapMetaData.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -19,6 +20,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "explorer_core/map_io.h"
 #include "explorer_ros/conversions.h"
@@ -105,6 +107,21 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
       "/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& m) { countMapOdom(m, map_odom_dynamic); });
   ros::Subscriber tf_static_sub = nh.subscribe<tf2_msgs::TFMessage>(
       "/tf_static", 10, [&](const tf2_msgs::TFMessage::ConstPtr& m) { countMapOdom(m, map_odom_static); });
+  // What the mapper says about the hostile scans of the bag (a size mismatch, 0 beams, a frame
+  // without a transform): each is dropped with a warning that names it.
+  std::vector<std::string> warnings;
+  ros::Subscriber rosout_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m->level >= rosgraph_msgs::Log::WARN && m->msg.rfind("mapping:", 0) == 0)
+      warnings.push_back(m->msg);
+  });
+  auto warned = [&](const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& w : warnings)
+      if (w.find(text) != std::string::npos)
+        return true;
+    return false;
+  };
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
   ros::AsyncSpinner spinner(2);
@@ -132,8 +149,11 @@ TEST(BagMapping, RosbagPlayClockMapsTheRoom)
   }
   ASSERT_TRUE(last) << "no /map";
   EXPECT_EQ(last->header.frame_id, "map");
-  // A map from the last part of the bag: the malformed scan at mid-bag did not stop the mapper.
+  // A map from the last part of the bag: the malformed scans did not stop the mapper.
   EXPECT_GT(last->header.stamp.toSec(), kBagStart + 0.8 * kBagDuration);
+  EXPECT_TRUE(warned("100 ranges do not match")) << "no warning about the scan of 100 ranges";
+  EXPECT_TRUE(warned("no ranges")) << "no warning about the scan of 0 beams";
+  EXPECT_TRUE(warned("'nonexistent_laser'")) << "no warning about the scan in an unknown frame";
   explorer_core::OccupancyGrid grid;
   ASSERT_TRUE(explorer_ros::fromRos(*last, grid, error)) << error;
   for (int8_t v : grid.data)

@@ -286,8 +286,6 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       // spinning up, or whose first scans are all below range_min, gives one. Wait for a map that
       // knows something; a robot whose scans never see anything (one started inside an obstacle)
       // ends with no_frontiers after the wait.
-      constexpr double kEmptyMapWait = 10.0;  // [s] since the start
-      constexpr double kEmptyMapArea = 0.5;   // [m^2] known
       if (in.known_area >= 0.0 && in.known_area < kEmptyMapArea && started_at_ >= 0.0 &&
           in.now - started_at_ < kEmptyMapWait)
         return cmd;

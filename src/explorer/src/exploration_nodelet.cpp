@@ -450,7 +450,8 @@ private:
                    toString(loop_->outcome()), loop_->goalsSent(), loop_->failures(), loop_->exhaustedFrontiers(),
                    loop_->unproductiveFrontiers(), loop_params_.min_frontier_gain, in.unreachable_frontiers,
                    in.blacklisted_frontiers);
-      if (loop_->outcome() == Outcome::kNoFrontiers && in.known_area >= 0.0 && in.known_area < 0.5)
+      if (loop_->outcome() == Outcome::kNoFrontiers && in.known_area >= 0.0 &&
+          in.known_area < ExplorationLoop::kEmptyMapArea)
         NODELET_ERROR("explorer: the map still knows only %.2f m2 around the robot at (%.2f, %.2f): no scan has "
                       "shown anything (is the robot inside an obstacle, or are the scans all below range_min? "
                       "the mapper warns about unusable scans)",

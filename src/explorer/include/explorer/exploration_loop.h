@@ -190,6 +190,12 @@ struct LoopCommand
 class ExplorationLoop
 {
 public:
+  /// A map that knows less than this [m^2] before any frontier was found is no verdict (a lidar
+  /// spinning up, a robot inside an obstacle): the loop waits kEmptyMapWait [s] since the start
+  /// for one that knows more before it ends with no_frontiers.
+  static constexpr double kEmptyMapArea = 0.5;
+  static constexpr double kEmptyMapWait = 10.0;
+
   explicit ExplorationLoop(const LoopParams& params);
 
   /// One step of the state machine; call it on every new input (a few Hz is plenty).

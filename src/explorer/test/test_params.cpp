@@ -6,11 +6,10 @@
 
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer/exploration_loop.h"
 #include "explorer/node_params.h"
 #include "explorer_core/robot_profile.h"
@@ -20,55 +19,11 @@ using explorer::LoopParams;
 
 namespace
 {
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
-/// A getter that records the key and adds "key: default D, YAML Y" when the YAML value differs.
-struct Differ
-{
-  const std::map<std::string, YAML::Node>& yaml;
-  std::set<std::string>& known;
-  std::vector<std::string>& out;
-
-  template <class T>
-  void operator()(const char* key, T& field) const
-  {
-    known.insert(key);
-    const auto it = yaml.find(key);
-    if (it == yaml.end())
-      return;
-    const T shipped = it->second.as<T>();
-    if (!(shipped == field))
-      out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-  }
-};
-
 std::vector<std::string> loopDefaultsDiffering(const std::map<std::string, YAML::Node>& yaml, std::set<std::string>& known)
 {
   LoopParams p;
   std::vector<std::string> out;
-  explorer::forEachParam(p, Differ{yaml, known, out});
+  explorer::forEachParam(p, explorer_core::DefaultsDiffer{yaml, out, &known});
   return out;
 }
 
@@ -76,7 +31,7 @@ std::vector<std::string> nodeDefaultsDiffering(const std::map<std::string, YAML:
 {
   ExplorationNodeParams p;
   std::vector<std::string> out;
-  p.load(Differ{yaml, known, out});
+  p.load(explorer_core::DefaultsDiffer{yaml, out, &known});
   return out;
 }
 }  // namespace
@@ -84,7 +39,7 @@ std::vector<std::string> nodeDefaultsDiffering(const std::map<std::string, YAML:
 TEST(Params, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
 {
   const std::string dir = CONFIG_DIR;
-  const auto yaml = compose({dir + "/turtlebot2_kobuki.yaml", dir + "/explorer.yaml"});
+  const auto yaml = explorer_core::composeYaml({dir + "/turtlebot2_kobuki.yaml", dir + "/explorer.yaml"});
   std::set<std::string> known;
   for (const auto& d : loopDefaultsDiffering(yaml, known))
     ADD_FAILURE() << "LoopParams " << d;

@@ -5,11 +5,11 @@
 
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer_controller/controller_params.h"
 #include "explorer_core/robot_profile.h"
 
@@ -42,44 +42,13 @@ std::set<std::string> keysOf()
   return keys;
 }
 
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
 /// "key: default D, YAML Y" for every key of Params whose composed YAML value differs from the default.
 template <class Params>
 std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml)
 {
   Params defaults;
   std::vector<std::string> out;
-  explorer_controller::forEachParam(defaults, [&](const char* key, auto& field) {
-    const auto it = yaml.find(key);
-    if (it == yaml.end())
-      return;
-    const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
-    if (!(shipped == field))
-      out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-  });
+  explorer_controller::forEachParam(defaults, explorer_core::DefaultsDiffer{yaml, out});
   return out;
 }
 
@@ -115,7 +84,7 @@ TEST(Config, ShippedControllerYamlIsTheStructDefaults)
   // The benchmark and the closed-loop tests run ControllerParams{}: they measure the shipped config.
   // Composed as the launch files load it (robot profile, then controller.yaml), every key is one the
   // nodelet reads (or another node's robot profile key), and every value is the struct default.
-  const auto yaml = compose(kComposed);
+  const auto yaml = explorer_core::composeYaml(kComposed);
   for (const auto& d : defaultsDiffering<ControllerParams>(yaml))
     ADD_FAILURE() << "ControllerParams " << d;
   for (const auto& d : defaultsDiffering<ControllerNodeParams>(yaml))

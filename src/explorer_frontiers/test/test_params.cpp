@@ -6,14 +6,13 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <limits>
 #include <map>
 #include <set>
 #include <string>
-#include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer_core/robot_profile.h"
 #include "explorer_frontiers/params_yaml.h"
 
@@ -26,30 +25,6 @@ const std::string kConfig = FRONTIERS_CONFIG_DIR;
 /// The files stack.launch (and playback.launch) load into the frontier nodelet's namespace, in order.
 const std::vector<std::string> kComposed{kConfig + "/turtlebot2_kobuki.yaml", kConfig + "/frontiers.yaml"};
 
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
 /// "key: default D, YAML Y" for every key of `params` (visited by its load()) whose composed YAML
 /// value differs from the default-constructed struct's; the keys visited are added to `known`.
 template <class Params>
@@ -57,15 +32,7 @@ std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Nod
 {
   Params defaults;
   std::vector<std::string> out;
-  defaults.load([&](const char* key, auto& field) {
-    known.insert(key);
-    const auto it = yaml.find(key);
-    if (it == yaml.end())
-      return;
-    const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
-    if (!(shipped == field))
-      out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-  });
+  defaults.load(explorer_core::DefaultsDiffer{yaml, out, &known});
   return out;
 }
 }  // namespace
@@ -96,7 +63,7 @@ TEST(Params, ShippedConfigAndRobotProfileLoadAndValidate)
 // shipped configuration.
 TEST(Params, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
 {
-  const auto yaml = compose(kComposed);
+  const auto yaml = explorer_core::composeYaml(kComposed);
   std::set<std::string> known;
   for (const auto& d : defaultsDiffering<FrontierParams>(yaml, known))
     ADD_FAILURE() << "FrontierParams " << d;

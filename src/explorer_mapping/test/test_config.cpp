@@ -4,11 +4,11 @@
 
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer_core/robot_profile.h"
 
 #include "explorer_mapping/log_odds_mapper.h"
@@ -41,46 +41,13 @@ void loadFrom(const YAML::Node& node, Params& p)
       p);
 }
 
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
 /// "key: default D, YAML Y" for every key of Params whose composed YAML value differs from the default.
 template <class Params>
 std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml)
 {
   Params defaults;
   std::vector<std::string> out;
-  explorer_mapping::readParams(
-      [&](const char* key, auto& field) {
-        const auto it = yaml.find(key);
-        if (it == yaml.end())
-          return;
-        const auto shipped = it->second.template as<std::decay_t<decltype(field)>>();
-        if (!(shipped == field))
-          out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-      },
-      defaults);
+  explorer_mapping::readParams(explorer_core::DefaultsDiffer{yaml, out}, defaults);
   return out;
 }
 }  // namespace
@@ -91,7 +58,7 @@ std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Nod
 TEST(Config, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
 {
   const std::string dir = CONFIG_DIR;
-  const auto yaml = compose({dir + "/turtlebot2_kobuki.yaml", dir + "/mapping.yaml"});
+  const auto yaml = explorer_core::composeYaml({dir + "/turtlebot2_kobuki.yaml", dir + "/mapping.yaml"});
   for (const auto& d : defaultsDiffering<MapperParams>(yaml))
     ADD_FAILURE() << "MapperParams " << d;
   for (const auto& d : defaultsDiffering<MappingNodeParams>(yaml))

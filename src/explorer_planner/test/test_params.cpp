@@ -6,11 +6,10 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer_core/robot_profile.h"
 #include "explorer_planner/node_params.h"
 #include "explorer_planner/planner_params.h"
@@ -19,30 +18,6 @@ using namespace explorer_planner;
 
 namespace
 {
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
 /// "key: default D, YAML Y" for every key `visit` hands over whose composed YAML value differs
 /// from the default; the keys visited are added to `known`.
 template <class Visit>
@@ -50,17 +25,7 @@ std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Nod
                                            Visit&& visit)
 {
   std::vector<std::string> out;
-  visit([&](const char* key, auto& field) {
-    known.insert(key);
-    const auto it = yaml.find(key);
-    if (it != yaml.end())
-    {
-      const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
-      if (!(shipped == field))
-        out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-    }
-    return true;
-  });
+  visit(explorer_core::DefaultsDiffer{yaml, out, &known});
   return out;
 }
 
@@ -123,7 +88,7 @@ TEST(PlannerParams, ShippedConfigsLoadAndValidate)
 TEST(PlannerParams, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
 {
   const std::string dir = CONFIG_DIR;
-  const auto yaml = compose({dir + "/turtlebot2_kobuki.yaml", dir + "/planner.yaml"});
+  const auto yaml = explorer_core::composeYaml({dir + "/turtlebot2_kobuki.yaml", dir + "/planner.yaml"});
   std::set<std::string> known;
   for (const auto& d : plannerDefaultsDiffering(yaml, known))
     ADD_FAILURE() << "PlannerParams " << d;

@@ -3,11 +3,11 @@
 
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "explorer_core/yaml_params.h"
 #include "explorer_core/robot_profile.h"
 #include "explorer_sim/params.h"
 
@@ -33,46 +33,12 @@ std::set<std::string> loadYaml(const std::string& file, SimulatorParams& p)
   return unknown;
 }
 
-template <class T>
-std::string text(const T& v)
-{
-  if constexpr (std::is_same_v<T, std::string>)
-    return "'" + v + "'";
-  else
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  }
-}
-
-/// key -> value of the files loaded in order (a later file overrides, as rosparam load does).
-std::map<std::string, YAML::Node> compose(const std::vector<std::string>& files)
-{
-  std::map<std::string, YAML::Node> out;
-  for (const auto& f : files)
-    for (const auto& kv : YAML::LoadFile(f))
-      out[kv.first.as<std::string>()] = kv.second;
-  return out;
-}
-
 /// "key: default D, YAML Y" for every SimulatorParams key whose composed YAML value differs.
 std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Node>& yaml, std::set<std::string>& known)
 {
   SimulatorParams defaults;
   std::vector<std::string> out;
-  explorer_sim::readParams(
-      [&](const char* key, auto& field) {
-        known.insert(key);
-        const auto it = yaml.find(key);
-        if (it == yaml.end())
-          return;
-        const auto shipped = it->second.as<std::decay_t<decltype(field)>>();
-        if (!(shipped == field))
-          out.push_back(std::string(key) + ": default " + text(field) + ", YAML " + text(shipped));
-      },
-      defaults);
+  explorer_sim::readParams(explorer_core::DefaultsDiffer{yaml, out, &known}, defaults);
   return out;
 }
 }  // namespace
@@ -83,7 +49,7 @@ std::vector<std::string> defaultsDiffering(const std::map<std::string, YAML::Nod
 // shipped robot. (The launch files then set world, start pose, speed and seed per run.)
 TEST(Params, ComposedYamlIsTheStructDefaultsAndHasNoUnknownKey)
 {
-  const auto yaml = compose({PROFILE_CONFIG, SIM_CONFIG});
+  const auto yaml = explorer_core::composeYaml({PROFILE_CONFIG, SIM_CONFIG});
   std::set<std::string> known;
   for (const auto& d : defaultsDiffering(yaml, known))
     ADD_FAILURE() << "SimulatorParams " << d;

@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'explorer', 'scripts'))
 from plot_results import read_pgm  # noqa: E402
-from process_group import stop_group  # noqa: E402
+from process_group import descendants, kill_all, stop_group  # noqa: E402
 from test_playback import WORLD, load_pgm_world  # noqa: E402
 
 SEED = 13                # of the moments at which the signals are sent
@@ -53,6 +53,7 @@ class Shutdown(unittest.TestCase):
             ['roslaunch', 'explorer_bringup', 'explore_sim.launch', 'world:=' + WORLD, 'x:=1.0', 'y:=3.0',
              'speed:=6', 'max_time:=900', 'end_on_done:=false', 'results_dir:=' + results],
             stdin=subprocess.DEVNULL, start_new_session=True)
+        nodes = []
         try:
             summary = os.path.join(results, 'summary.yaml')
             deadline = time.time() + CHECKPOINT_TIMEOUT
@@ -63,13 +64,19 @@ class Shutdown(unittest.TestCase):
             with open(summary) as f:
                 self.assertEqual(yaml.safe_load(f)['outcome'], 'running')
             time.sleep(self.rng.uniform(0.5, 6.0))  # a random moment of the run
+            nodes = descendants(launch.pid)
             if sig == signal.SIGKILL:
+                # The launch and its nodes die at once, as in a crash of the machine's session; the
+                # nodes live in sessions of their own, so they are killed by pid (else orphans that
+                # load the machine for the rest of the suite).
                 os.killpg(launch.pid, signal.SIGKILL)
+                kill_all(nodes)
                 launch.wait()
             else:
                 stop_group(launch, sig, 30)
         finally:
             stop_group(launch, signal.SIGKILL, 5)
+            kill_all(descendants(launch.pid) + nodes)
         return results
 
     def check_files(self, results, outcome):

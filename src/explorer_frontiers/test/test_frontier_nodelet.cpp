@@ -22,6 +22,25 @@ constexpr int kW = 120, kH = 60;
 
 /// Two rooms 2.4 m deep, split by a wall at x = 2.95..3.05 m; each opens to unknown space at
 /// its top (y = 2.7 m). The robot is at (1.0, 1.0) in the left room.
+nav_msgs::OccupancyGrid makeMap();
+
+/// `inner` placed `dx`, `dy` cells into a grid `grow` cells wider and taller, filled with
+/// unknown, whose origin is `origin_x`, `origin_y` (the way a growing SLAM map is republished).
+nav_msgs::OccupancyGrid embed(const nav_msgs::OccupancyGrid& inner, unsigned grow, unsigned dx, unsigned dy,
+                              double origin_x, double origin_y)
+{
+  nav_msgs::OccupancyGrid m = inner;
+  m.info.width = inner.info.width + grow;
+  m.info.height = inner.info.height + grow;
+  m.info.origin.position.x = origin_x;
+  m.info.origin.position.y = origin_y;
+  m.data.assign(m.info.width * m.info.height, -1);
+  for (unsigned y = 0; y < inner.info.height; ++y)
+    for (unsigned x = 0; x < inner.info.width; ++x)
+      m.data[(y + dy) * m.info.width + x + dx] = inner.data[y * inner.info.width + x];
+  return m;
+}
+
 nav_msgs::OccupancyGrid makeMap()
 {
   nav_msgs::OccupancyGrid m;
@@ -77,6 +96,26 @@ protected:
         last_.reset();
       }
       map_pub_.publish(makeMap());
+      ros::WallDuration(0.3).sleep();
+    }
+    return nullptr;
+  }
+
+  /// Publishes `map` until a FrontierArray that `accept` takes arrives.
+  template <typename Accept>
+  explorer_msgs::FrontierArray::ConstPtr publishUntil(const nav_msgs::OccupancyGrid& map, Accept accept,
+                                                      double timeout)
+  {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::ok() && ros::WallTime::now() < end)
+    {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (last_ && accept(*last_))
+          return last_;
+        last_.reset();
+      }
+      map_pub_.publish(map);
       ros::WallDuration(0.3).sleep();
     }
     return nullptr;
@@ -206,6 +245,45 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   ASSERT_FALSE(after->frontiers.empty());
   for (const auto& f : after->frontiers)
     EXPECT_TRUE(f.reachable) << "frontier at x " << f.centroid.x;
+}
+TEST_F(NodeletTest, AMapThatGrowsOrMovesKeepsItsFrontiersInTheWorld)
+{
+  ASSERT_TRUE(waitForSelected(20.0)) << "no FrontierArray with a selected goal on /frontiers/frontiers";
+  const double top_row_y = 53 * kRes + kRes / 2;
+  const auto centroidsAt = [](double y) {
+    return [y](const explorer_msgs::FrontierArray& fa) {
+      if (fa.frontiers.empty() || fa.selected < 0)
+        return false;
+      for (const auto& f : fa.frontiers)
+        if (std::abs(f.centroid.y - y) > 1e-6)
+          return false;
+      return true;
+    };
+  };
+
+  // The same rooms in a grid 40 cells wider and taller whose origin moved to (-1, -0.5): the
+  // nodelet redoes the detection on the new geometry, and the frontiers stay where they are in
+  // the world (the added margin is unknown and bounded by the rooms' walls: no new frontier).
+  const auto grown = publishUntil(embed(makeMap(), 40, 20, 10, -1.0, -0.5), centroidsAt(top_row_y), 20.0);
+  ASSERT_TRUE(grown) << "no FrontierArray for the grown map, or its frontiers moved in the world";
+  EXPECT_EQ(grown->frontier_cells, 100u);
+  EXPECT_EQ(grown->selected, 0);
+  EXPECT_LT(grown->frontiers[0].centroid.x, 3.0);
+  EXPECT_TRUE(grown->frontiers[0].reachable);
+
+  // The first grid with its origin moved 0.5 m up: the rooms moved, and so do their frontiers
+  // (the robot, still at (1, 1), is now 0.5 m from the bottom wall instead of 1 m).
+  nav_msgs::OccupancyGrid moved = makeMap();
+  moved.info.origin.position.y = 0.5;
+  const auto shifted = publishUntil(moved, centroidsAt(0.5 + top_row_y), 20.0);
+  ASSERT_TRUE(shifted) << "no FrontierArray for the moved map, or its frontiers did not move with it";
+  EXPECT_EQ(shifted->frontier_cells, 100u);
+  EXPECT_EQ(shifted->selected, 0);
+
+  // And back: a map whose size and origin change from one message to the next is never mixed up.
+  const auto back = publishUntil(makeMap(), centroidsAt(top_row_y), 20.0);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->frontier_cells, 100u);
 }
 }  // namespace
 

@@ -13,13 +13,16 @@
 namespace
 {
 /// 6 x 4 m, 5 cm cells, free inside a border wall, with a wall at x = 3 m from y = 0 to 3 m.
-nav_msgs::OccupancyGrid syntheticMap()
+/// `origin_x` moves the whole map (the wall is then at origin_x + 3 m); `extra_width` cells widen
+/// it on the right.
+nav_msgs::OccupancyGrid syntheticMap(double origin_x = 0.0, unsigned extra_width = 0)
 {
   nav_msgs::OccupancyGrid m;
   m.header.frame_id = "map";
   m.info.resolution = 0.05f;
-  m.info.width = 120;
+  m.info.width = 120 + extra_width;
   m.info.height = 80;
+  m.info.origin.position.x = origin_x;
   m.info.origin.orientation.w = 1.0;
   m.data.assign(m.info.width * m.info.height, 0);
   for (unsigned y = 0; y < m.info.height; ++y)
@@ -201,6 +204,65 @@ TEST_F(PlannerNodeletTest, MoveBaseActionPublishesPathAndFollowsControllerStatus
   EXPECT_NE(ac.getState().getText().find("BLOCKED"), std::string::npos) << ac.getState().getText();
   ros::Duration(0.3).sleep();
   EXPECT_TRUE(last_path_.poses.empty());
+}
+TEST_F(PlannerNodeletTest, MapsThatMoveGrowOrAreMalformed)
+{
+  explorer_msgs::PlanPath::Request req;  // from the robot's tf pose (1, 1)
+  req.goal = pose(3.0, 1.0, 0.0);        // inside the wall of the first map
+  ASSERT_EQ(callPlan(req).response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID);
+
+  // A grid whose data length is not width x height is dropped; the last good map is kept.
+  nav_msgs::OccupancyGrid broken = syntheticMap();
+  broken.data.resize(broken.data.size() / 2);
+  map_pub_.publish(broken);
+  ros::Duration(0.5).sleep();
+  EXPECT_EQ(callPlan(req).response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID)
+      << "the malformed map was used, or the nodelet lost its map";
+
+  // The map moves 0.5 m to the left and grows by 1 m on its right: its wall is now at x = 2.5 m,
+  // and the goal at x = 3 m is free and reachable.
+  map_pub_.publish(syntheticMap(-0.5, 20));
+  explorer_msgs::PlanPath srv;
+  for (int i = 0; i < 50; ++i)
+  {
+    srv = callPlan(req);
+    if (srv.response.status == explorer_msgs::PlanPath::Request::SUCCESS)
+      break;
+    ros::Duration(0.1).sleep();
+  }
+  ASSERT_EQ(srv.response.status, explorer_msgs::PlanPath::Request::SUCCESS) << srv.response.message;
+  EXPECT_NEAR(srv.response.path.poses.back().pose.position.x, 3.0, 1e-6);
+  req.goal = pose(2.55, 1.0, 0.0);  // the moved wall
+  EXPECT_EQ(callPlan(req).response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID);
+  req.goal = pose(6.2, 1.0, 0.0);  // beyond the old map's right edge, inside the grown one
+  srv = callPlan(req);
+  EXPECT_EQ(srv.response.status, explorer_msgs::PlanPath::Request::SUCCESS) << srv.response.message;
+
+  // Goals the action server cannot drive to are aborted with a typed text, not planned.
+  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> ac(nh_, "move_base", true);
+  ASSERT_TRUE(ac.waitForServer(ros::Duration(30.0)));
+  move_base_msgs::MoveBaseGoal goal;
+  const auto expectAborted = [&](const geometry_msgs::PoseStamped& target, const std::string& why) {
+    goal.target_pose = target;
+    ac.sendGoal(goal);
+    ASSERT_TRUE(ac.waitForResult(ros::Duration(20.0))) << why;
+    EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::ABORTED) << why << ": " << ac.getState().getText();
+    EXPECT_NE(ac.getState().getText().find("GOAL_INVALID"), std::string::npos) << why << ": " << ac.getState().getText();
+  };
+  expectAborted(pose(std::nan(""), 1.0, 0.0), "a NaN goal");
+  expectAborted(pose(1.0, 1.0, 0.0, "no_such_frame"), "a goal in a frame without a transform");
+  expectAborted(pose(40.0, 1.0, 0.0), "a goal off the map");
+  expectAborted(pose(2.55, 1.0, 0.0), "a goal in the moved wall");
+
+  // Back to the first map: the planner still plans on it.
+  map_pub_.publish(syntheticMap());
+  req.goal = pose(3.0, 1.0, 0.0);
+  for (int i = 0; i < 50 && srv.response.status != explorer_msgs::PlanPath::Request::GOAL_INVALID; ++i)
+  {
+    ros::Duration(0.1).sleep();
+    srv = callPlan(req);
+  }
+  EXPECT_EQ(srv.response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID);
 }
 }  // namespace
 

@@ -54,3 +54,5 @@ odom_timeout: 0.5      # [s] older odometry: stop
 scan_timeout: 0.5      # [s] older scan: stop (when require_scan)
 require_scan: true     # refuse to drive without a recent scan
 use_map: false         # subscribe `map` for the collision check
+override_timeout: 2.0  # [s] cmd_vel from another node (teleop) silences the controller until it has
+                       # been quiet this long; it reports OVERRIDDEN meanwhile (0: never yield)

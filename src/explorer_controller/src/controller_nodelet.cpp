@@ -4,7 +4,8 @@
 //             map (nav_msgs/OccupancyGrid, only with ~use_map), tf global_frame -> base_frame.
 // Publishes   cmd_vel (geometry_msgs/Twist) at ~control_rate, ~status (explorer_msgs/ControllerStatus),
 //             ~markers (visualization_msgs/MarkerArray: lookahead point, checked arc).
-// A new path replaces the old one; an empty path stops.
+// A new path replaces the old one; an empty path stops. cmd_vel from another node (teleop) makes
+// it yield: no command, state OVERRIDDEN, until that node has been quiet for ~override_timeout.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
@@ -28,6 +29,7 @@
 #include <explorer_msgs/ControllerStatus.h>
 
 #include "explorer_controller/adaptive_pure_pursuit.h"
+#include "explorer_controller/command_override.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
 
@@ -54,6 +56,8 @@ static_assert(static_cast<int>(ControllerState::FINAL_TURN) == explorer_msgs::Co
 static_assert(static_cast<int>(ControllerState::REACHED) == explorer_msgs::ControllerStatus::REACHED, "state map");
 static_assert(static_cast<int>(ControllerState::BLOCKED) == explorer_msgs::ControllerStatus::BLOCKED, "state map");
 static_assert(static_cast<int>(ControllerState::FAILED) == explorer_msgs::ControllerStatus::FAILED, "state map");
+static_assert(explorer_msgs::ControllerStatus::OVERRIDDEN > static_cast<int>(ControllerState::FAILED),
+              "OVERRIDDEN is the nodelet's own state, after the core's");
 }  // namespace
 
 class ControllerNodelet : public nodelet::Nodelet
@@ -67,6 +71,7 @@ public:
     odom_sub_.shutdown();
     scan_sub_.shutdown();
     map_sub_.shutdown();
+    cmd_sub_.shutdown();
   }
 
 private:
@@ -92,6 +97,8 @@ private:
     if (why.empty() && !(odom_timeout_ > 0.0 && scan_timeout_ > 0.0))
       why = "odom_timeout and scan_timeout must be positive, got " + std::to_string(odom_timeout_) + ", " +
             std::to_string(scan_timeout_);
+    if (why.empty() && !(node.override_timeout >= 0.0 && std::isfinite(node.override_timeout)))
+      why = "override_timeout must be >= 0 (0: never yield), got " + std::to_string(node.override_timeout);
     if (why.empty() && (global_frame_.empty() || base_frame_.empty()))
       why = "global_frame and base_frame must not be empty";
     if (!why.empty())
@@ -108,6 +115,7 @@ private:
       return;
     }
     controller_ = std::make_unique<AdaptivePurePursuit>(params);
+    override_ = std::make_unique<CommandOverride>(node.override_timeout);
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
@@ -121,6 +129,8 @@ private:
     scan_sub_ = nh.subscribe(kScanTopic, kQueue, &ControllerNodelet::scanCallback, this);
     if (use_map_)
       map_sub_ = nh.subscribe(kMapTopic, kQueue, &ControllerNodelet::mapCallback, this);
+    if (node.override_timeout > 0.0)
+      cmd_sub_ = nh.subscribe(kCmdTopic, 10, &ControllerNodelet::cmdCallback, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / control_rate_), &ControllerNodelet::controlCycle, this);
     NODELET_INFO("controller: pure pursuit in frame '%s' for '%s' at %.1f Hz, cruise %.2f m/s, lookahead %.2f..%.2f m",
                  global_frame_.c_str(), base_frame_.c_str(), control_rate_, params.desired_linear_velocity,
@@ -241,6 +251,21 @@ private:
     return out;
   }
 
+  /// Every command on our own cmd_vel topic: ours (published by this process's node name) are
+  /// ignored, anyone else's holds the controller silent (CommandOverride).
+  void cmdCallback(const ros::MessageEvent<geometry_msgs::Twist const>& event)
+  {
+    const std::string& source = event.getPublisherName();
+    if (source.empty() || source == ros::this_node::getName())
+      return;
+    const auto& msg = *event.getConstMessage();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (override_->note(source, msg.linear.x, msg.angular.z, ros::Time::now().toSec()))
+      NODELET_WARN("controller: %s publishes cmd_vel too: yielding to it (no command from here until it has "
+                   "been quiet for %.1f s)",
+                   source.c_str(), override_->timeout());
+  }
+
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
   {
     if (msg->header.frame_id != global_frame_)
@@ -285,6 +310,26 @@ private:
         NODELET_INFO("controller: new %spath, %zu poses, %.2f m", pending_recovery_ ? "recovery " : "",
                      pending_path_->size(), controller_->tracker().length());
       pending_path_.reset();
+    }
+    if (override_->active(now.toSec()))
+    {
+      // Someone else drives: no command at all (a zero would fight them too); the path is kept.
+      controller_->halt();
+      explorer_msgs::ControllerStatus status;
+      status.header.stamp = now;
+      status.header.frame_id = global_frame_;
+      status.state = explorer_msgs::ControllerStatus::OVERRIDDEN;
+      status.path_stamp = path_stamp_;
+      status.message = "cmd_vel from " + override_->source() + ": yielding";
+      status_pub_.publish(status);
+      stop_sent_ = true;  // nothing to stop: the other driver owns the robot
+      return;
+    }
+    if (override_->ended(now.toSec()))
+    {
+      NODELET_INFO("controller: %s has been quiet for %.1f s: driving again", override_->source().c_str(),
+                   override_->timeout());
+      stop_sent_ = false;
     }
     if (!controller_->hasPath())
     {
@@ -397,10 +442,11 @@ private:
   }
 
   std::unique_ptr<AdaptivePurePursuit> controller_;
+  std::unique_ptr<CommandOverride> override_;
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, status_pub_, marker_pub_;
-  ros::Subscriber path_sub_, escape_sub_, odom_sub_, scan_sub_, map_sub_;
+  ros::Subscriber path_sub_, escape_sub_, odom_sub_, scan_sub_, map_sub_, cmd_sub_;
   ros::Timer timer_;
   std::mutex mutex_;
 

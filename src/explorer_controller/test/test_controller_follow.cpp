@@ -1,5 +1,5 @@
 // rostest: ControllerNodelet follows paths on a fake unicycle robot, stops before a wall, refuses a
-// path in an unknown frame and stops on an empty path.
+// path in an unknown frame, yields to another cmd_vel publisher and stops on an empty path.
 #include <gtest/gtest.h>
 
 #include <geometry_msgs/Twist.h>
@@ -24,7 +24,8 @@ public:
     mode_pub = nh.advertise<std_msgs::String>("robot/odom_mode", 1, true);
     status_sub = nh.subscribe("controller/status", 10, &Fixture::onStatus, this);
     odom_sub = nh.subscribe("odom", 10, &Fixture::onOdom, this);
-    cmd_sub = nh.subscribe("cmd_vel", 10, &Fixture::onCmd, this);
+    cmd_sub = nh.subscribe("cmd_vel", 50, &Fixture::onCmd, this);
+    teleop_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   }
 
   /// Spins until pred() holds or `timeout` [s] of ROS time passed.
@@ -67,8 +68,12 @@ public:
       max_xtrack = std::max(max_xtrack, std::fabs(m->cross_track_error));
   }
   void onOdom(const nav_msgs::Odometry::ConstPtr& m) { odom = m; }
-  void onCmd(const geometry_msgs::Twist::ConstPtr& m)
+  /// The controller's commands; the test's own (a teleop stand-in) are left out.
+  void onCmd(const ros::MessageEvent<geometry_msgs::Twist const>& event)
   {
+    if (event.getPublisherName() == ros::this_node::getName())
+      return;
+    const auto m = event.getConstMessage();
     cmd = m;
     ++cmd_count;
     finite_cmds = finite_cmds && std::isfinite(m->linear.x) && std::isfinite(m->angular.z);
@@ -76,7 +81,7 @@ public:
   bool inState(uint8_t s) const { return status && status->state == s; }
 
   ros::NodeHandle nh;
-  ros::Publisher path_pub, mode_pub;
+  ros::Publisher path_pub, mode_pub, teleop_pub;
   void odomMode(const std::string& m)
   {
     std_msgs::String s;
@@ -170,6 +175,45 @@ TEST(ControllerFollow, StaleOrNonFiniteOdometryStops)
   // Good odometry again: the same path goes on.
   f->odomMode("normal");
   ASSERT_TRUE(f->waitFor([] { return f->inState(Status::ROTATING) || f->inState(Status::TRACKING); }, 10.0));
+  EXPECT_TRUE(f->finite_cmds);
+}
+
+TEST(ControllerFollow, YieldsToAnotherCmdVelPublisherAndThenDrivesOn)
+{
+  f->sendPath({{2.0, 0.5, 0.0}}, "map");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::ROTATING) || f->inState(Status::TRACKING); }, 10.0));
+  // A teleop node turns the robot for 2 s at 20 Hz (config/controller.yaml: override_timeout 2 s).
+  geometry_msgs::Twist turn;
+  turn.angular.z = 0.4;
+  bool overridden = false;
+  int controller_cmds_while_overridden = 0;
+  std::string message;
+  const ros::WallTime teleop_end = ros::WallTime::now() + ros::WallDuration(2.0);
+  while (ros::ok() && ros::WallTime::now() < teleop_end)
+  {
+    f->teleop_pub.publish(turn);
+    const int before = f->cmd_count;
+    f->waitFor([] { return false; }, 0.05);
+    if (overridden)
+      controller_cmds_while_overridden += f->cmd_count - before;
+    if (f->inState(Status::OVERRIDDEN))
+    {
+      overridden = true;
+      message = f->status->message;
+    }
+  }
+  EXPECT_TRUE(overridden) << "no OVERRIDDEN status while another node published cmd_vel";
+  EXPECT_NE(message.find(ros::this_node::getName()), std::string::npos) << message;
+  EXPECT_EQ(controller_cmds_while_overridden, 0) << "the controller fought the other publisher";
+  // Quiet now: the controller waits out the timeout, then drives the same path on.
+  const int before = f->cmd_count;
+  f->waitFor([] { return false; }, 1.4);
+  EXPECT_TRUE(f->inState(Status::OVERRIDDEN)) << "the override ended before its timeout";
+  EXPECT_EQ(f->cmd_count, before) << "commands while the other publisher held the robot";
+  ASSERT_TRUE(f->waitFor([] { return f->status && f->status->state != Status::OVERRIDDEN; }, 10.0));
+  EXPECT_TRUE(f->inState(Status::ROTATING) || f->inState(Status::TRACKING) || f->inState(Status::REACHED))
+      << "state " << int(f->status->state) << ": " << f->status->message;
+  ASSERT_TRUE(f->waitFor([&] { return f->cmd_count > before + 10; }, 5.0)) << "the controller did not drive again";
   EXPECT_TRUE(f->finite_cmds);
 }
 

@@ -7,6 +7,8 @@ uint8 FINAL_TURN = 3                # at the goal position, turning to the goal 
 uint8 REACHED = 4
 uint8 BLOCKED = 5                   # an obstacle on the commanded arc; stopped
 uint8 FAILED = 6                    # bad input (stale odometry, NaN, path in an unknown frame)
+uint8 OVERRIDDEN = 7                # another node publishes cmd_vel (teleop): no command is sent
+                                    # until it has been quiet for ~override_timeout; the path is kept
 uint8 state
 time path_stamp                     # header.stamp of the path this status is about (zero: no path);
                                     # a status belongs to that path, never to the one before it

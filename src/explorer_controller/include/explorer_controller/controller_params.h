@@ -211,6 +211,9 @@ struct ControllerNodeParams
   double scan_timeout{0.5};   ///< [s] older scan: stop (when require_scan)
   bool require_scan{true};    ///< refuse to drive without a recent scan
   bool use_map{false};        ///< subscribe `map` for the collision check
+  /// [s] another node's cmd_vel (teleop) holds the controller silent until it has been quiet this
+  /// long (CommandOverride); 0: never yield
+  double override_timeout{2.0};
 };
 
 /// Calls `f(name, field)` for every ControllerNodeParams key.
@@ -224,6 +227,7 @@ void forEachParam(ControllerNodeParams& p, F&& f)
   f("scan_timeout", p.scan_timeout);
   f("require_scan", p.require_scan);
   f("use_map", p.use_map);
+  f("override_timeout", p.override_timeout);
 }
 
 }  // namespace explorer_controller

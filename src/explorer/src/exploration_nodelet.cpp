@@ -286,18 +286,30 @@ private:
   bool onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    override_paused_ = false;  // the user's pause: only ~resume ends it
+    res.success = pauseLocked();
+    res.message = res.success ? "paused" : std::string("cannot pause in state ") + toString(loop_->state());
+    return true;
+  }
+
+  /// Pauses the loop and stops the robot: the goal is cancelled, an escape move ended. True when
+  /// the loop is paused. Caller holds mutex_.
+  bool pauseLocked()
+  {
     loop_->pause();
     if (move_base_)
       move_base_->cancelAllGoals();
     goal_active_ = false;
-    res.success = loop_->state() == LoopState::kPaused;
-    res.message = res.success ? "paused" : std::string("cannot pause in state ") + toString(loop_->state());
-    return true;
+    escape_pending_ = false;
+    if (recovery_)
+      endRecovery(true);
+    return loop_->state() == LoopState::kPaused;
   }
 
   bool onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    override_paused_ = false;
     loop_->resume();
     res.success = loop_->state() != LoopState::kPaused;
     res.message = res.success ? "resumed" : "not paused";
@@ -665,9 +677,33 @@ private:
   }
 
   /// The controller's word on the escape path (a status names the path it is about).
+  /// Also: the controller yields to another cmd_vel publisher (teleop) with OVERRIDDEN. The loop
+  /// then pauses rather than fights (no goal, no failure, no stall counted) and resumes, with a
+  /// fresh selection from wherever the robot was driven to, at the first other state.
   void onControllerStatus(const explorer_msgs::ControllerStatus::ConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (msg->state == explorer_msgs::ControllerStatus::OVERRIDDEN)
+    {
+      if (!override_paused_ && running_ && !finished_ && !returning_ && loop_->state() != LoopState::kPaused &&
+          pauseLocked())
+      {
+        override_paused_ = true;
+        NODELET_WARN("explorer: pausing while another node drives the robot (controller: %s); resuming once it "
+                     "is done",
+                     msg->message.c_str());
+      }
+      return;
+    }
+    if (override_paused_)
+    {
+      override_paused_ = false;
+      if (loop_->state() == LoopState::kPaused)
+      {
+        loop_->resume();
+        NODELET_INFO("explorer: the other driver is done: resuming the exploration from where it left the robot");
+      }
+    }
     if (!recovery_ || msg->path_stamp != escape_stamp_)
       return;
     switch (msg->state)
@@ -780,6 +816,7 @@ private:
   bool recovery_enabled_{true};
   bool recovery_{false};
   bool recovery_done_for_goal_{false};
+  bool override_paused_{false};  ///< paused because the controller yields to another cmd_vel publisher
   unsigned no_solution_streak_{0};       ///< goals in a row without a path from about the same spot
   explorer_core::Pose2D no_solution_at_;  ///< where the last of them failed
   unsigned recoveries_{0};

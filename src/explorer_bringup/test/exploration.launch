@@ -19,6 +19,8 @@
   <arg name="return_to_start" default="false"/>
   <arg name="min_sim_time" default="0" doc="[sim s] the exploration must last at least this long (faults injected)"/>
   <arg name="time_limit" default="600" doc="[wall s]"/>
+  <arg name="teleop_at" default="0" doc="[sim s] of exploration: the test node drives the robot from then ..."/>
+  <arg name="teleop_duration" default="0" doc="[sim s] ... for this long (0: never)"/>
   <arg name="results_dir" default="$(optenv ROS_HOME /tmp)/explorer_tests/$(arg name)"/>
 
   <include file="$(find explorer_bringup)/launch/explore_sim.launch">
@@ -53,5 +55,7 @@
     <param name="expect_return" value="$(arg return_to_start)"/>
     <param name="min_sim_time" value="$(arg min_sim_time)"/>
     <param name="wall_timeout" value="$(eval arg('time_limit') - 20)"/>
+    <param name="teleop_at" value="$(arg teleop_at)"/>
+    <param name="teleop_duration" value="$(arg teleop_duration)"/>
   </test>
 </launch>

@@ -22,8 +22,13 @@
 //   expect_return      true: the robot ended back at its start (return_to_start)
 //   expect_unreachable_frontier  true: the last FrontierArray must hold an unreachable frontier
 //   wall_timeout       [s] of wall time before the test gives up
+//   teleop_at, teleop_duration  [sim s] from teleop_at s of exploration on, the test node turns the
+//                      robot through /cmd_vel for teleop_duration s, as an operator with a teleop
+//                      node would: the explorer must pause rather than fight (no command from the
+//                      stack meanwhile), then resume and end as expected (0: no teleop)
 #include <explorer_msgs/ExplorationStatus.h>
 #include <explorer_msgs/FrontierArray.h>
+#include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
@@ -132,6 +137,47 @@ protected:
         "/frontiers/frontiers", 1, [this](const explorer_msgs::FrontierArray::ConstPtr& m) { w_.frontiers = *m; });
     contact_sub_ = nh.subscribe<std_msgs::UInt32>("/sim/contact_count", 10,
                                                   [this](const std_msgs::UInt32::ConstPtr& m) { w_.contacts = m->data; });
+    teleop_at_ = param("teleop_at", 0.0);
+    teleop_duration_ = param("teleop_duration", 0.0);
+    if (teleop_duration_ > 0.0)
+    {
+      teleop_pub_ = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 10);
+      cmd_sub_ = nh.subscribe("/cmd_vel", 100, &ExplorationTest::onCmd, this);
+    }
+  }
+
+  /// The stack's commands (anyone's but this node's) while the teleop stand-in drives.
+  void onCmd(const ros::MessageEvent<geometry_msgs::Twist const>& event)
+  {
+    if (event.getPublisherName() == ros::this_node::getName() || teleop_start_.isZero())
+      return;
+    const ros::Time now = ros::Time::now();
+    if (now >= teleop_start_ + ros::Duration(0.5) && now <= teleop_start_ + ros::Duration(teleop_duration_))
+      ++stack_cmds_during_teleop_;
+  }
+
+  /// The teleop stand-in: turns the robot in place from teleop_at for teleop_duration [sim s].
+  void teleopStep()
+  {
+    if (!(teleop_duration_ > 0.0) || w_.statuses.empty())
+      return;
+    const ros::Time now = ros::Time::now();
+    if (teleop_start_.isZero())
+    {
+      if (w_.statuses.back().elapsed_time < teleop_at_ || w_.done)
+        return;
+      teleop_start_ = now;
+      std::printf("[exploration test] teleop from %.1f s of exploration for %.1f s\n",
+                  w_.statuses.back().elapsed_time, teleop_duration_);
+    }
+    if (now > teleop_start_ + ros::Duration(teleop_duration_))
+      return;
+    geometry_msgs::Twist turn;
+    turn.angular.z = 0.5;
+    teleop_pub_.publish(turn);
+    for (const auto& st : w_.statuses)
+      paused_during_teleop_ = paused_during_teleop_ ||
+                              (st.header.stamp >= teleop_start_ && st.state == explorer_msgs::ExplorationStatus::PAUSED);
   }
 
   /// Spins until `until()` holds or wall_timeout passes; false on timeout.
@@ -142,9 +188,10 @@ protected:
     while (ros::ok() && ros::WallTime::now() < deadline)
     {
       ros::spinOnce();
+      teleopStep();
       if (until())
         return true;
-      ros::WallDuration(0.05).sleep();
+      ros::WallDuration(teleop_duration_ > 0.0 ? 0.01 : 0.05).sleep();
     }
     return false;
   }
@@ -159,7 +206,12 @@ protected:
   }
 
   Watch w_;
-  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_;
+  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_, cmd_sub_;
+  ros::Publisher teleop_pub_;
+  double teleop_at_{0.0}, teleop_duration_{0.0};
+  ros::Time teleop_start_;
+  unsigned stack_cmds_during_teleop_{0};
+  bool paused_during_teleop_{false};
 };
 
 TEST_F(ExplorationTest, ExploresAsExpected)
@@ -208,6 +260,12 @@ TEST_F(ExplorationTest, ExploresAsExpected)
                           << "}";
   EXPECT_LE(done.elapsed_time, param("max_sim_time", 1800.0));
   EXPECT_GE(done.elapsed_time, param("min_sim_time", 0.0)) << "ended before the injected faults were over";
+  if (teleop_duration_ > 0.0)
+  {
+    EXPECT_FALSE(teleop_start_.isZero()) << "the exploration ended before the teleop began";
+    EXPECT_TRUE(paused_during_teleop_) << "the explorer did not pause while another node drove the robot";
+    EXPECT_EQ(stack_cmds_during_teleop_, 0u) << "the stack published cmd_vel while another node drove the robot";
+  }
 
   // The results folder, as documented for explore_sim.launch, written by this run.
   for (const char* file : { "/map.pgm", "/map.yaml", "/summary.yaml", "/coverage.csv", "/path.csv" })

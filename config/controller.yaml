@@ -56,3 +56,6 @@ require_scan: true     # refuse to drive without a recent scan
 use_map: false         # subscribe `map` for the collision check
 override_timeout: 2.0  # [s] cmd_vel from another node (teleop) silences the controller until it has
                        # been quiet this long; it reports OVERRIDDEN meanwhile (0: never yield)
+odom_check_distance: 0.3 # [m] odometry that stays put over this much commanded travel while the
+                         # scan changes is frozen: stop, FAILED with what was seen (0: no check)
+odom_freeze_hold: 5.0    # [s] ... then try again

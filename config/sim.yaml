@@ -58,3 +58,8 @@ lidar_outage_start: -1.0     # [s]
 lidar_outage_duration: 0.0   # [s]
 odom_outage_start: -1.0      # [s]
 odom_outage_duration: 0.0    # [s]
+# Frozen odometry: from start [s after the first command that moves the robot], for duration,
+# /odom and the odom tf repeat the pose they had (fresh stamps, zero twist) while the robot moves;
+# then they integrate on from there.
+odom_freeze_start: -1.0      # [s]
+odom_freeze_duration: 0.0    # [s]

@@ -42,7 +42,7 @@ if(CATKIN_ENABLE_TESTING)
   # The corpus's fast subset (maps/corpus, issue #10): worlds nobody tuned the stack to.
   foreach(test explore_maze annex_unreachable annex_start_at_wall annex_clutter annex_sensor_outages
                willow_clutter corpus_cave_small corpus_open_edge_small corpus_edge_wall_small
-               corpus_clutter_small corpus_doors_small corpus_coarse_small boxed_in start_in_wall annex_teleop)
+               corpus_clutter_small corpus_doors_small corpus_coarse_small boxed_in start_in_wall annex_teleop annex_frozen_odometry)
     add_rostest(test/${test}.test DEPENDENCIES ${PROJECT_NAME}_test_exploration)
   endforeach()
   target_include_directories(${PROJECT_NAME}_test_exploration SYSTEM PRIVATE ${test_include_dirs})

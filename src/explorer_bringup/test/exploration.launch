@@ -21,6 +21,7 @@
   <arg name="time_limit" default="600" doc="[wall s]"/>
   <arg name="teleop_at" default="0" doc="[sim s] of exploration: the test node drives the robot from then ..."/>
   <arg name="teleop_duration" default="0" doc="[sim s] ... for this long (0: never)"/>
+  <arg name="expect_controller_message" default="" doc="a /controller/status message must hold this"/>
   <arg name="results_dir" default="$(optenv ROS_HOME /tmp)/explorer_tests/$(arg name)"/>
 
   <include file="$(find explorer_bringup)/launch/explore_sim.launch">
@@ -57,5 +58,6 @@
     <param name="wall_timeout" value="$(eval arg('time_limit') - 20)"/>
     <param name="teleop_at" value="$(arg teleop_at)"/>
     <param name="teleop_duration" value="$(arg teleop_duration)"/>
+    <param name="expect_controller_message" value="$(arg expect_controller_message)"/>
   </test>
 </launch>

@@ -26,6 +26,9 @@
 //                      robot through /cmd_vel for teleop_duration s, as an operator with a teleop
 //                      node would: the explorer must pause rather than fight (no command from the
 //                      stack meanwhile), then resume and end as expected (0: no teleop)
+//   expect_controller_message  text that some /controller/status message must hold (a fault the
+//                      controller must have reported; empty: none asked)
+#include <explorer_msgs/ControllerStatus.h>
 #include <explorer_msgs/ExplorationStatus.h>
 #include <explorer_msgs/FrontierArray.h>
 #include <geometry_msgs/Twist.h>
@@ -137,6 +140,13 @@ protected:
         "/frontiers/frontiers", 1, [this](const explorer_msgs::FrontierArray::ConstPtr& m) { w_.frontiers = *m; });
     contact_sub_ = nh.subscribe<std_msgs::UInt32>("/sim/contact_count", 10,
                                                   [this](const std_msgs::UInt32::ConstPtr& m) { w_.contacts = m->data; });
+    expected_message_ = param("expect_controller_message", std::string());
+    if (!expected_message_.empty())
+      controller_sub_ = nh.subscribe<explorer_msgs::ControllerStatus>(
+          "/controller/status", 100, [this](const explorer_msgs::ControllerStatus::ConstPtr& m) {
+            if (m->message.find(expected_message_) != std::string::npos && controller_message_.empty())
+              controller_message_ = m->message;
+          });
     teleop_at_ = param("teleop_at", 0.0);
     teleop_duration_ = param("teleop_duration", 0.0);
     if (teleop_duration_ > 0.0)
@@ -206,7 +216,8 @@ protected:
   }
 
   Watch w_;
-  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_, cmd_sub_;
+  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_, cmd_sub_, controller_sub_;
+  std::string expected_message_, controller_message_;
   ros::Publisher teleop_pub_;
   double teleop_at_{0.0}, teleop_duration_{0.0};
   ros::Time teleop_start_;
@@ -260,6 +271,11 @@ TEST_F(ExplorationTest, ExploresAsExpected)
                           << "}";
   EXPECT_LE(done.elapsed_time, param("max_sim_time", 1800.0));
   EXPECT_GE(done.elapsed_time, param("min_sim_time", 0.0)) << "ended before the injected faults were over";
+  if (!expected_message_.empty())
+  {
+    EXPECT_FALSE(controller_message_.empty()) << "no /controller/status said \"" << expected_message_ << "\"";
+    std::printf("[exploration test] the controller said: %s\n", controller_message_.c_str());
+  }
   if (teleop_duration_ > 0.0)
   {
     EXPECT_FALSE(teleop_start_.isZero()) << "the exploration ended before the teleop began";

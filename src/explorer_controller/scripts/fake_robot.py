@@ -2,7 +2,9 @@
 """Tiny fake robot for the controller's rostest: integrates cmd_vel as an exact unicycle and
 publishes odom, tf odom->base_footprint and a 360-beam scan of one virtual wall (x = ~wall_x in
 the odom frame; none when ~wall_x is not set). ~odom_mode (std_msgs/String) injects faults:
-"pause" stops the odometry messages, "nan" makes them non-finite, "normal" restores them.
+"pause" stops the odometry messages, "nan" makes them non-finite, "freeze" makes them and the tf
+repeat the pose of that moment (fresh stamps, zero twist) while the robot moves on, "normal"
+restores them.
 Not a simulator: explorer_sim is that."""
 import math
 
@@ -31,11 +33,13 @@ class FakeRobot:
         self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=1)
         self.tf = tf2_ros.TransformBroadcaster()
         self.odom_mode = "normal"
+        self.frozen = None  # (x, y, yaw) reported while the odometry is frozen
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd, queue_size=1)
         rospy.Subscriber("~odom_mode", String, self.on_mode, queue_size=1)
 
     def on_mode(self, msg):
         self.odom_mode = msg.data
+        self.frozen = (self.x, self.y, self.yaw) if msg.data == "freeze" else None
 
     def on_cmd(self, msg):
         if math.isfinite(msg.linear.x) and math.isfinite(msg.angular.z):
@@ -52,17 +56,19 @@ class FakeRobot:
 
     def publish(self):
         now = rospy.Time.now()
-        qz, qw = math.sin(0.5 * self.yaw), math.cos(0.5 * self.yaw)
+        frozen = self.frozen
+        ox, oy, oyaw = frozen if frozen else (self.x, self.y, self.yaw)
+        qz, qw = math.sin(0.5 * oyaw), math.cos(0.5 * oyaw)
         odom = Odometry()
         odom.header.stamp = now
         odom.header.frame_id = self.odom_frame
         odom.child_frame_id = self.base_frame
-        odom.pose.pose.position.x = self.x
-        odom.pose.pose.position.y = self.y
+        odom.pose.pose.position.x = ox
+        odom.pose.pose.position.y = oy
         odom.pose.pose.orientation.z = qz
         odom.pose.pose.orientation.w = qw
-        odom.twist.twist.linear.x = self.v
-        odom.twist.twist.angular.z = self.w
+        odom.twist.twist.linear.x = 0.0 if frozen else self.v
+        odom.twist.twist.angular.z = 0.0 if frozen else self.w
         if self.odom_mode == "nan":
             odom.pose.pose.position.x = float("nan")
         if self.odom_mode != "pause":
@@ -70,8 +76,8 @@ class FakeRobot:
         t = TransformStamped()
         t.header = odom.header
         t.child_frame_id = self.base_frame
-        t.transform.translation.x = self.x
-        t.transform.translation.y = self.y
+        t.transform.translation.x = ox
+        t.transform.translation.y = oy
         t.transform.rotation.z = qz
         t.transform.rotation.w = qw
         self.tf.sendTransform(t)

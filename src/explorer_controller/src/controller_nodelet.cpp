@@ -30,6 +30,7 @@
 
 #include "explorer_controller/adaptive_pure_pursuit.h"
 #include "explorer_controller/command_override.h"
+#include "explorer_controller/odometry_watchdog.h"
 #include "explorer_ros/conversions.h"
 #include "explorer_ros/tf_pose.h"
 
@@ -99,6 +100,10 @@ private:
             std::to_string(scan_timeout_);
     if (why.empty() && !(node.override_timeout >= 0.0 && std::isfinite(node.override_timeout)))
       why = "override_timeout must be >= 0 (0: never yield), got " + std::to_string(node.override_timeout);
+    if (why.empty() && !(node.odom_check_distance >= 0.0 && std::isfinite(node.odom_check_distance) &&
+                         node.odom_freeze_hold > 0.0 && std::isfinite(node.odom_freeze_hold)))
+      why = "odom_check_distance must be >= 0 (0: no check) and odom_freeze_hold > 0, got " +
+            std::to_string(node.odom_check_distance) + ", " + std::to_string(node.odom_freeze_hold);
     if (why.empty() && (global_frame_.empty() || base_frame_.empty()))
       why = "global_frame and base_frame must not be empty";
     if (!why.empty())
@@ -116,6 +121,10 @@ private:
     }
     controller_ = std::make_unique<AdaptivePurePursuit>(params);
     override_ = std::make_unique<CommandOverride>(node.override_timeout);
+    OdometryWatchdogParams watchdog;
+    watchdog.check_distance = node.odom_check_distance;
+    watchdog.hold = node.odom_freeze_hold;
+    watchdog_ = std::make_unique<OdometryWatchdog>(watchdog);
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
@@ -190,6 +199,7 @@ private:
     const auto& tw = msg->twist.twist;
     odom_finite_ = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(explorer_ros::yawOf(msg->pose.pose.orientation)) &&
                    std::isfinite(tw.linear.x) && std::isfinite(tw.angular.z);
+    odom_pose_ = explorer_ros::fromRos(msg->pose.pose);
     last_odom_ = ros::Time::now();
   }
 
@@ -229,6 +239,7 @@ private:
     const bool have_scan_pose =
         explorer_ros::lookupPose2D(*tf_, global_frame_, base_frame_, msg->header.stamp, at_scan, error);
     std::lock_guard<std::mutex> lock(mutex_);
+    scan_ranges_ = msg->ranges;
     scan_points_ = std::move(points);
     scan_pose_valid_ = have_scan_pose;
     scan_pose_ = at_scan;
@@ -355,6 +366,12 @@ private:
       return failStop(now, last_scan_.isZero() ? "no scan yet" : "scan stale: " + std::to_string(scan_age) + " s old");
     if (!have_pose)
       return failStop(now, error);
+    // Fresh odometry that does not move while the commands and the scan say the robot does.
+    if (watchdog_->update(now.toSec(), dt, last_cmd_linear_, last_cmd_angular_, odom_pose_, scan_ranges_))
+      NODELET_ERROR("controller: %s (last command %.2f m/s, %.2f rad/s; odometry %.2f s old)",
+                    watchdog_->message().c_str(), last_cmd_linear_, last_cmd_angular_, odom_age);
+    if (watchdog_->frozen(now.toSec()))
+      return failStop(now, watchdog_->message());
 
     const ControlOutput out = controller_->compute(
         pose, require_scan_ || scan_age <= scan_timeout_ ? scanPointsAt(pose) : std::vector<Point2>{}, dt);
@@ -384,6 +401,8 @@ private:
       cmd.linear.x = out.linear;
       cmd.angular.z = out.angular;
       cmd_pub_.publish(cmd);
+      last_cmd_linear_ = out.linear;
+      last_cmd_angular_ = out.angular;
     }
     stop_sent_ = stop_once;
     last_state_ = out.state;
@@ -443,6 +462,10 @@ private:
 
   std::unique_ptr<AdaptivePurePursuit> controller_;
   std::unique_ptr<CommandOverride> override_;
+  std::unique_ptr<OdometryWatchdog> watchdog_;
+  explorer_core::Pose2D odom_pose_;      ///< the odometry's pose (its own frame), for the watchdog
+  std::vector<float> scan_ranges_;       ///< the last scan's ranges, for the watchdog
+  double last_cmd_linear_{0.0}, last_cmd_angular_{0.0};  ///< the last command sent
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, status_pub_, marker_pub_;

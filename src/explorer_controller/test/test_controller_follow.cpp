@@ -228,6 +228,35 @@ TEST(ControllerFollow, EmptyPathStops)
   EXPECT_EQ(f->cmd->angular.z, 0.0);
 }
 
+TEST(ControllerFollow, FrozenOdometryIsCaughtFromTheScanAndStops)
+{
+  ASSERT_TRUE(f->waitFor([] { return f->odom != nullptr; }, 5.0));
+  // 1 m along x from where the robot stands, away from the wall at x = 4 when it is near it.
+  const auto p = f->odom->pose.pose.position;
+  const double dir = p.x < 2.4 ? 1.0 : -1.0;
+  std::vector<std::array<double, 3>> path;
+  for (int i = 0; i <= 20; ++i)
+    path.push_back({p.x + dir * 0.05 * i, p.y, dir > 0 ? 0.0 : M_PI});
+  f->sendPath(path, "map");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::ROTATING) || f->inState(Status::TRACKING); }, 10.0));
+  // The odometry (and its tf) now repeats its pose with fresh stamps; the robot moves on.
+  f->odomMode("freeze");
+  ASSERT_TRUE(f->waitFor(
+      [] { return f->inState(Status::FAILED) && f->status->message.find("odometry frozen") != std::string::npos; },
+      10.0))
+      << "state " << (f->status ? int(f->status->state) : -1) << ": " << (f->status ? f->status->message : "");
+  f->waitFor([] { return false; }, 0.3);
+  EXPECT_EQ(f->cmd->linear.x, 0.0);
+  EXPECT_EQ(f->cmd->angular.z, 0.0);
+  EXPECT_TRUE(f->inState(Status::FAILED)) << "the stop did not hold";
+  // Odometry back: after the hold (config/controller.yaml: 5 s) the controller drives on.
+  f->odomMode("normal");
+  ASSERT_TRUE(f->waitFor([] { return f->status && f->status->state != Status::FAILED; }, 10.0))
+      << f->status->message;
+  f->sendPath({}, "map");
+  ASSERT_TRUE(f->waitFor([] { return f->inState(Status::IDLE); }, 10.0));
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

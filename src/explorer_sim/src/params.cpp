@@ -92,6 +92,10 @@ std::string SimulatorParams::validate() const
     return bad("odom_outage_start/duration", std::to_string(odom_outage_start) + ", " +
                                                  std::to_string(odom_outage_duration),
                "must be finite, duration >= 0 (start < 0: no outage)");
+  if (!finite(odom_freeze_start) || !(odom_freeze_duration >= 0.0 && finite(odom_freeze_duration)))
+    return bad("odom_freeze_start/duration", std::to_string(odom_freeze_start) + ", " +
+                                                 std::to_string(odom_freeze_duration),
+               "must be finite, duration >= 0 (start < 0: no freeze)");
   return {};
 }
 

@@ -93,6 +93,7 @@ void Simulator::reset()
   odom_.reset(start, odomOrigin(start));
   v_cmd_ = w_cmd_ = 0.0;
   command_time_ns_ = time_ns_ - timeout_ns_ - 1;
+  first_motion_ns_ = -1;
   contacts_ = 0;
   in_contact_ = false;
 }
@@ -104,6 +105,8 @@ bool Simulator::setCommand(double v, double w)
   v_cmd_ = v;
   w_cmd_ = w;
   command_time_ns_ = time_ns_;
+  if (first_motion_ns_ < 0 && (std::abs(v) > 1e-3 || std::abs(w) > 1e-3))
+    first_motion_ns_ = time_ns_;
   return true;
 }
 
@@ -195,7 +198,10 @@ StepOutputs Simulator::step()
   else
   {
     robot_.setPose(after);
-    odom_.update(before, after);
+    if (odomFrozen())
+      odom_.reset(after, odom_.pose());  // the pose stays; afterwards it integrates on from here
+    else
+      odom_.update(before, after);
     c_now = c_after;
   }
   if (in_contact_ && !blocked && c_now >= limit)

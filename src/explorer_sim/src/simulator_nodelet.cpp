@@ -193,7 +193,7 @@ private:
       StepOutputs out;
       int64_t now_ns;
       explorer_core::Pose2D truth, odom;
-      double v, w, odom_v;
+      double v, w, odom_v, odom_w;
       uint32_t contacts;
       sensor_msgs::LaserScan::Ptr scan;
       {
@@ -205,6 +205,7 @@ private:
         v = sim_->linearVelocity();
         w = sim_->angularVelocity();
         odom_v = sim_->odomLinearVelocity();
+        odom_w = sim_->odomAngularVelocity();
         contacts = sim_->contacts();
         if (out.scan && !params_.parallel_scan)
           scan = makeScan(now_ns, sim_->scan());
@@ -217,7 +218,7 @@ private:
       if (scan)
         scan_pub_.publish(scan);
       if (out.odom)
-        publishOdometry(stamp, truth, odom, v, odom_v, w);
+        publishOdometry(stamp, truth, odom, v, odom_v, w, odom_w);
       if (out.contact)
       {
         explorer_msgs::ContactEvent::Ptr event(new explorer_msgs::ContactEvent);
@@ -312,20 +313,21 @@ private:
   }
 
   void publishOdometry(const ros::Time& stamp, const explorer_core::Pose2D& truth, const explorer_core::Pose2D& odom,
-                       double v, double odom_v, double w)
+                       double v, double odom_v, double w, double odom_w)
   {
-    auto fill = [&](nav_msgs::Odometry& m, const std::string& frame, const explorer_core::Pose2D& p, double lin) {
+    auto fill = [&](nav_msgs::Odometry& m, const std::string& frame, const explorer_core::Pose2D& p, double lin,
+                    double ang) {
       m.header.stamp = stamp;
       m.header.frame_id = frame;
       m.child_frame_id = params_.base_frame;
       m.pose.pose = explorer_ros::toRos(p);
       m.twist.twist.linear.x = lin;
-      m.twist.twist.angular.z = w;
+      m.twist.twist.angular.z = ang;
       for (int i : {14, 21, 28})
         m.pose.covariance[i] = m.twist.covariance[i] = kUnmeasured;
     };
     nav_msgs::Odometry::Ptr odom_msg(new nav_msgs::Odometry);
-    fill(*odom_msg, params_.odom_frame, odom, odom_v);
+    fill(*odom_msg, params_.odom_frame, odom, odom_v, odom_w);
     const double var_xy = std::max(1e-6, params_.odom_linear_noise * params_.odom_linear_noise);
     const double var_yaw = std::max(1e-6, params_.odom_angular_noise * params_.odom_angular_noise);
     odom_msg->pose.covariance[0] = odom_msg->pose.covariance[7] = var_xy;
@@ -333,7 +335,7 @@ private:
     odom_msg->twist.covariance[0] = odom_msg->twist.covariance[7] = var_xy;
     odom_msg->twist.covariance[35] = var_yaw;
     nav_msgs::Odometry::Ptr truth_msg(new nav_msgs::Odometry);
-    fill(*truth_msg, params_.world_frame, truth, v);
+    fill(*truth_msg, params_.world_frame, truth, v, w);
     odom_pub_.publish(odom_msg);
     truth_pub_.publish(truth_msg);
     if (params_.publish_tf)

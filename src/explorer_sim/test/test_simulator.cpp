@@ -81,6 +81,41 @@ TEST(Simulator, OutputsAtTheirRates)
   EXPECT_NEAR(scans, 300, 1);
 }
 
+TEST(Simulator, FrozenOdometryRepeatsItsPoseWhileTheRobotMoves)
+{
+  SimulatorParams p = params();
+  p.odom_freeze_start = 2.0;
+  p.odom_freeze_duration = 3.0;
+  Simulator sim(p, box());
+  explorer_core::Pose2D odom_at_freeze, truth_at_freeze;
+  int odoms_frozen = 0;
+  for (int i = 0; i < 700; ++i)  // 7 s at 0.1 m/s
+  {
+    sim.setCommand(0.1, 0.0);
+    const auto out = sim.step();
+    const double t = sim.time();
+    if (t < 2.0 + 1e-9)  // the first command came at 0 s: the freeze starts at 2 s
+    {
+      odom_at_freeze = sim.odomPose();
+      truth_at_freeze = sim.pose();
+    }
+    else if (t < 5.0 - 1e-9)
+    {
+      // Fresh messages, the same pose, no motion reported.
+      odoms_frozen += out.odom;
+      EXPECT_NEAR(sim.odomPose().x, odom_at_freeze.x, 1e-9) << "at " << t << " s";
+      EXPECT_EQ(sim.odomLinearVelocity(), 0.0);
+      EXPECT_EQ(sim.odomAngularVelocity(), 0.0);
+    }
+  }
+  EXPECT_GT(odoms_frozen, 100);  // published throughout, at odom_rate
+  // The robot drove on: 0.5 m in the 5 s after the freeze began; the odometry lost the 0.3 m of
+  // the freeze and integrated the last 2 s from the frozen pose.
+  EXPECT_NEAR(sim.pose().x - truth_at_freeze.x, 0.5, 0.02);
+  EXPECT_NEAR(sim.odomPose().x - odom_at_freeze.x, 0.2, 0.02);
+  EXPECT_GT(sim.odomLinearVelocity(), 0.05);
+}
+
 TEST(Simulator, InjectedOutagesSilenceTheirSensorOnly)
 {
   SimulatorParams p = params();

@@ -214,6 +214,10 @@ struct ControllerNodeParams
   /// [s] another node's cmd_vel (teleop) holds the controller silent until it has been quiet this
   /// long (CommandOverride); 0: never yield
   double override_timeout{2.0};
+  /// [m] frozen odometry (OdometryWatchdog): commanded travel over which odometry that stays put
+  /// while the scan changes is called frozen; 0: no check
+  double odom_check_distance{0.3};
+  double odom_freeze_hold{5.0};  ///< [s] such a verdict stops the robot this long before it tries again
 };
 
 /// Calls `f(name, field)` for every ControllerNodeParams key.
@@ -228,6 +232,8 @@ void forEachParam(ControllerNodeParams& p, F&& f)
   f("require_scan", p.require_scan);
   f("use_map", p.use_map);
   f("override_timeout", p.override_timeout);
+  f("odom_check_distance", p.odom_check_distance);
+  f("odom_freeze_hold", p.odom_freeze_hold);
 }
 
 }  // namespace explorer_controller

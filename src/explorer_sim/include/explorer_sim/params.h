@@ -81,6 +81,13 @@ struct SimulatorParams
   double lidar_outage_duration{0.0};   ///< [s] ... for this long
   double odom_outage_start{-1.0};      ///< [s] no odometry, ground truth or odom tf from here ...
   double odom_outage_duration{0.0};    ///< [s] ... for this long (the robot itself keeps moving)
+  /// [s] after the first command that moves the robot (not sim time: a fault that waits for the
+  /// stack to load would hit a robot standing still), the odometry (message and odom tf) keeps
+  /// reporting the pose it had, with fresh stamps and zero twist, while the robot moves, as a stuck
+  /// encoder or a hung driver would ...
+  double odom_freeze_start{-1.0};
+  /// [s] ... for this long; then it integrates on from the frozen pose (the motion made meanwhile is lost)
+  double odom_freeze_duration{0.0};
 
   /// Empty when valid, otherwise "name = value: why" for the first bad field. `world` is not
   /// checked here (the loader names a missing or bad file).
@@ -148,6 +155,8 @@ void readParams(Get&& get, SimulatorParams& p)
   get("lidar_outage_duration", p.lidar_outage_duration);
   get("odom_outage_start", p.odom_outage_start);
   get("odom_outage_duration", p.odom_outage_duration);
+  get("odom_freeze_start", p.odom_freeze_start);
+  get("odom_freeze_duration", p.odom_freeze_duration);
 }
 
 }  // namespace explorer_sim

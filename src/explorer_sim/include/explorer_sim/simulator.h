@@ -57,7 +57,17 @@ public:
   double linearVelocity() const { return robot_.linearVelocity(); }
   double angularVelocity() const { return robot_.angularVelocity(); }
   const explorer_core::Pose2D& odomPose() const { return odom_.pose(); }
-  double odomLinearVelocity() const { return odom_.measuredLinear(robot_.linearVelocity()); }
+  /// Injected fault: the odometry repeats its pose (params odom_freeze_start/duration, counted
+  /// from the first command that moves the robot).
+  bool odomFrozen() const
+  {
+    if (params_.odom_freeze_start < 0.0 || first_motion_ns_ < 0)
+      return false;
+    const double since = (time_ns_ - first_motion_ns_) * 1e-9;
+    return since >= params_.odom_freeze_start && since < params_.odom_freeze_start + params_.odom_freeze_duration;
+  }
+  double odomLinearVelocity() const { return odomFrozen() ? 0.0 : odom_.measuredLinear(robot_.linearVelocity()); }
+  double odomAngularVelocity() const { return odomFrozen() ? 0.0 : robot_.angularVelocity(); }
   /// Pose of the laser in the world frame.
   explorer_core::Pose2D laserPose() const;
 
@@ -103,6 +113,7 @@ private:
   explorer_core::Pose2D scan_pose_;
   int64_t step_ns_;
   int64_t time_ns_{0};
+  int64_t first_motion_ns_{-1};  ///< [ns] of the first command that moves the robot; -1: none yet
   int64_t timeout_ns_;
   double v_cmd_{0.0};
   double w_cmd_{0.0};

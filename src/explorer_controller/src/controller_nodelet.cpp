@@ -82,30 +82,14 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ControllerParams params;
     forEachParam(params, [&](const char* name, auto& field) { pnh.param(name, field, field); });
-    ControllerNodeParams node;
-    forEachParam(node, [&](const char* name, auto& field) { pnh.param(name, field, field); });
-    global_frame_ = node.map_frame;
+    forEachParam(node_, [&](const char* name, auto& field) { pnh.param(name, field, field); });
+    global_frame_ = node_.map_frame;
     pnh.param("global_frame", global_frame_, global_frame_);
-    base_frame_ = node.base_frame;
-    control_rate_ = node.control_rate;
-    odom_timeout_ = node.odom_timeout;
-    scan_timeout_ = node.scan_timeout;
-    require_scan_ = node.require_scan;
-    use_map_ = node.use_map;
     std::string why = params.validate();
-    if (why.empty() && !(control_rate_ > 0.0 && std::isfinite(control_rate_)))
-      why = "control_rate must be positive, got " + std::to_string(control_rate_);
-    if (why.empty() && !(odom_timeout_ > 0.0 && scan_timeout_ > 0.0))
-      why = "odom_timeout and scan_timeout must be positive, got " + std::to_string(odom_timeout_) + ", " +
-            std::to_string(scan_timeout_);
-    if (why.empty() && !(node.override_timeout >= 0.0 && std::isfinite(node.override_timeout)))
-      why = "override_timeout must be >= 0 (0: never yield), got " + std::to_string(node.override_timeout);
-    if (why.empty() && !(node.odom_check_distance >= 0.0 && std::isfinite(node.odom_check_distance) &&
-                         node.odom_freeze_hold > 0.0 && std::isfinite(node.odom_freeze_hold)))
-      why = "odom_check_distance must be >= 0 (0: no check) and odom_freeze_hold > 0, got " +
-            std::to_string(node.odom_check_distance) + ", " + std::to_string(node.odom_freeze_hold);
-    if (why.empty() && (global_frame_.empty() || base_frame_.empty()))
-      why = "global_frame and base_frame must not be empty";
+    if (why.empty())
+      why = node_.validate();
+    if (why.empty() && global_frame_.empty())
+      why = "global_frame must not be empty";
     if (!why.empty())
     {
       // Refused: no command is ever published. Not thrown, so other nodelets in the manager live
@@ -120,10 +104,10 @@ private:
       return;
     }
     controller_ = std::make_unique<AdaptivePurePursuit>(params);
-    override_ = std::make_unique<CommandOverride>(node.override_timeout);
+    override_ = std::make_unique<CommandOverride>(node_.override_timeout);
     OdometryWatchdogParams watchdog;
-    watchdog.check_distance = node.odom_check_distance;
-    watchdog.hold = node.odom_freeze_hold;
+    watchdog.check_distance = node_.odom_check_distance;
+    watchdog.hold = node_.odom_freeze_hold;
     watchdog_ = std::make_unique<OdometryWatchdog>(watchdog);
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
@@ -136,13 +120,13 @@ private:
     escape_sub_ = nh.subscribe(kEscapePathTopic, kQueue, &ControllerNodelet::escapePathCallback, this);
     odom_sub_ = nh.subscribe(kOdomTopic, kQueue, &ControllerNodelet::odomCallback, this);
     scan_sub_ = nh.subscribe(kScanTopic, kQueue, &ControllerNodelet::scanCallback, this);
-    if (use_map_)
+    if (node_.use_map)
       map_sub_ = nh.subscribe(kMapTopic, kQueue, &ControllerNodelet::mapCallback, this);
-    if (node.override_timeout > 0.0)
+    if (node_.override_timeout > 0.0)
       cmd_sub_ = nh.subscribe(kCmdTopic, 10, &ControllerNodelet::cmdCallback, this);
-    timer_ = nh.createTimer(ros::Duration(1.0 / control_rate_), &ControllerNodelet::controlCycle, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / node_.control_rate), &ControllerNodelet::controlCycle, this);
     NODELET_INFO("controller: pure pursuit in frame '%s' for '%s' at %.1f Hz, cruise %.2f m/s, lookahead %.2f..%.2f m",
-                 global_frame_.c_str(), base_frame_.c_str(), control_rate_, params.desired_linear_velocity,
+                 global_frame_.c_str(), node_.base_frame.c_str(), node_.control_rate, params.desired_linear_velocity,
                  params.min_lookahead, params.max_lookahead);
   }
 
@@ -211,7 +195,7 @@ private:
     {
       explorer_core::Pose2D t;
       std::string error;
-      if (!explorer_ros::lookupPose2D(*tf_, base_frame_, msg->header.frame_id, ros::Time(0), t, error))
+      if (!explorer_ros::lookupPose2D(*tf_, node_.base_frame, msg->header.frame_id, ros::Time(0), t, error))
       {
         NODELET_WARN_THROTTLE(kLogPeriod, "controller: scan ignored: %s", error.c_str());
         return;
@@ -237,7 +221,7 @@ private:
     explorer_core::Pose2D at_scan;
     std::string error;
     const bool have_scan_pose =
-        explorer_ros::lookupPose2D(*tf_, global_frame_, base_frame_, msg->header.stamp, at_scan, error);
+        explorer_ros::lookupPose2D(*tf_, global_frame_, node_.base_frame, msg->header.stamp, at_scan, error);
     std::lock_guard<std::mutex> lock(mutex_);
     scan_ranges_ = msg->ranges;
     scan_points_ = std::move(points);
@@ -300,12 +284,12 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
-    double dt = last_cycle_.isZero() ? 1.0 / control_rate_ : (now - last_cycle_).toSec();
+    double dt = last_cycle_.isZero() ? 1.0 / node_.control_rate : (now - last_cycle_).toSec();
     last_cycle_ = now;
 
     explorer_core::Pose2D pose;
     std::string error;
-    const bool have_pose = explorer_ros::lookupPose2D(*tf_, global_frame_, base_frame_, ros::Time(0), pose, error);
+    const bool have_pose = explorer_ros::lookupPose2D(*tf_, global_frame_, node_.base_frame, ros::Time(0), pose, error);
     if (pending_path_)
     {
       if (!have_pose)
@@ -357,12 +341,12 @@ private:
     }
     // Inputs that make driving unsafe: stop and say why.
     const double odom_age = last_odom_.isZero() ? INFINITY : (now - last_odom_).toSec();
-    if (odom_age > odom_timeout_)
+    if (odom_age > node_.odom_timeout)
       return failStop(now, last_odom_.isZero() ? "no odometry yet" : "odometry stale: " + std::to_string(odom_age) + " s old");
     if (!odom_finite_)
       return failStop(now, "odometry has non-finite values");
     const double scan_age = last_scan_.isZero() ? INFINITY : (now - last_scan_).toSec();
-    if (require_scan_ && scan_age > scan_timeout_)
+    if (node_.require_scan && scan_age > node_.scan_timeout)
       return failStop(now, last_scan_.isZero() ? "no scan yet" : "scan stale: " + std::to_string(scan_age) + " s old");
     if (!have_pose)
       return failStop(now, error);
@@ -374,7 +358,7 @@ private:
       return failStop(now, watchdog_->message());
 
     const ControlOutput out = controller_->compute(
-        pose, require_scan_ || scan_age <= scan_timeout_ ? scanPointsAt(pose) : std::vector<Point2>{}, dt);
+        pose, node_.require_scan || scan_age <= node_.scan_timeout ? scanPointsAt(pose) : std::vector<Point2>{}, dt);
     if (out.state == ControllerState::BLOCKED || out.state == ControllerState::FAILED)
       NODELET_WARN_THROTTLE(kLogPeriod, "controller: %s: %s", toString(out.state), out.message.c_str());
     if (out.state == ControllerState::REACHED && last_state_ != ControllerState::REACHED)
@@ -473,9 +457,8 @@ private:
   ros::Timer timer_;
   std::mutex mutex_;
 
-  std::string global_frame_, base_frame_;
-  double control_rate_{20.0}, odom_timeout_{0.5}, scan_timeout_{0.5};
-  bool require_scan_{true}, use_map_{false};
+  ControllerNodeParams node_;  ///< the nodelet's own parameters, as loaded
+  std::string global_frame_;   ///< ~global_frame, default node_.map_frame
 
   std::unique_ptr<std::vector<explorer_core::Pose2D>> pending_path_;
   ros::Time pending_stamp_;  ///< header.stamp of pending_path_

@@ -1,6 +1,8 @@
 // Every shipped controller config, merged with the robot profiles, through the yaml loader.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <yaml-cpp/yaml.h>
 
 #include <map>
@@ -96,6 +98,23 @@ TEST(Config, ShippedControllerYamlIsTheStructDefaults)
   profile.forEachKey([&](const char* key, auto&) { known.insert(key); });
   for (const auto& kv : yaml)
     EXPECT_TRUE(known.count(kv.first)) << "unknown key " << kv.first << " in turtlebot2_kobuki.yaml + controller.yaml";
+}
+
+TEST(Config, NodeletParametersAreValidatedWithTheKeyAndTheValue)
+{
+  ControllerNodeParams p;
+  EXPECT_EQ(p.validate(), "");
+  p.override_timeout = -1.0;
+  EXPECT_EQ(p.validate(), "override_timeout must be >= 0 (0: never yield), got -1");
+  p = ControllerNodeParams();
+  p.odom_freeze_hold = 0.0;
+  EXPECT_EQ(p.validate(), "odom_freeze_hold must be a positive number, got 0");
+  p = ControllerNodeParams();
+  p.control_rate = std::nan("");
+  EXPECT_NE(p.validate().find("control_rate"), std::string::npos);
+  p = ControllerNodeParams();
+  p.base_frame.clear();
+  EXPECT_NE(p.validate().find("base_frame"), std::string::npos);
 }
 
 TEST(Config, DefaultsCheckFindsADifferingValue)

@@ -218,6 +218,28 @@ struct ControllerNodeParams
   /// while the scan changes is called frozen; 0: no check
   double odom_check_distance{0.3};
   double odom_freeze_hold{5.0};  ///< [s] such a verdict stops the robot this long before it tries again
+
+  /// Empty when valid, otherwise the first offending parameter with its value (as ControllerParams).
+  std::string validate() const
+  {
+    std::ostringstream why;
+    auto check = [&](bool ok, const char* name, double v, const char* rule) {
+      if (why.tellp() == 0 && !ok)
+        why << name << " must be " << rule << ", got " << v;
+    };
+    check(std::isfinite(control_rate) && control_rate > 0.0, "control_rate", control_rate, "a positive number");
+    check(std::isfinite(odom_timeout) && odom_timeout > 0.0, "odom_timeout", odom_timeout, "a positive number");
+    check(std::isfinite(scan_timeout) && scan_timeout > 0.0, "scan_timeout", scan_timeout, "a positive number");
+    check(std::isfinite(override_timeout) && override_timeout >= 0.0, "override_timeout", override_timeout,
+          ">= 0 (0: never yield)");
+    check(std::isfinite(odom_check_distance) && odom_check_distance >= 0.0, "odom_check_distance",
+          odom_check_distance, ">= 0 (0: no check)");
+    check(std::isfinite(odom_freeze_hold) && odom_freeze_hold > 0.0, "odom_freeze_hold", odom_freeze_hold,
+          "a positive number");
+    if (why.tellp() == 0 && (map_frame.empty() || base_frame.empty()))
+      why << "map_frame and base_frame must not be empty";
+    return why.str();
+  }
 };
 
 /// Calls `f(name, field)` for every ControllerNodeParams key.

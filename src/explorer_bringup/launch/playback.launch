@@ -52,6 +52,7 @@
     <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
     <param name="publish_map_to_odom" value="$(arg map_to_odom)"/>
     <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
     <param name="save_path" value="$(arg results_dir)/map"/>

@@ -84,17 +84,19 @@ std::string SimulatorParams::validate() const
     return bad("odom_linear_scale_error", odom_linear_scale_error, "must be in (-0.5, 0.5)");
   if (!finite(odom_yaw_drift))
     return bad("odom_yaw_drift", odom_yaw_drift, "must be finite");
-  if (!finite(lidar_outage_start) || !(lidar_outage_duration >= 0.0 && finite(lidar_outage_duration)))
-    return bad("lidar_outage_start/duration", std::to_string(lidar_outage_start) + ", " +
-                                                  std::to_string(lidar_outage_duration),
+  // Fault windows: [start, start + duration) of sim time (the freeze: since the first motion).
+  const auto window = [&](double start, double duration) {
+    return finite(start) && duration >= 0.0 && finite(duration);
+  };
+  const auto pair = [](double a, double b) { return std::to_string(a) + ", " + std::to_string(b); };
+  if (!window(lidar_outage_start, lidar_outage_duration))
+    return bad("lidar_outage_start/duration", pair(lidar_outage_start, lidar_outage_duration),
                "must be finite, duration >= 0 (start < 0: no outage)");
-  if (!finite(odom_outage_start) || !(odom_outage_duration >= 0.0 && finite(odom_outage_duration)))
-    return bad("odom_outage_start/duration", std::to_string(odom_outage_start) + ", " +
-                                                 std::to_string(odom_outage_duration),
+  if (!window(odom_outage_start, odom_outage_duration))
+    return bad("odom_outage_start/duration", pair(odom_outage_start, odom_outage_duration),
                "must be finite, duration >= 0 (start < 0: no outage)");
-  if (!finite(odom_freeze_start) || !(odom_freeze_duration >= 0.0 && finite(odom_freeze_duration)))
-    return bad("odom_freeze_start/duration", std::to_string(odom_freeze_start) + ", " +
-                                                 std::to_string(odom_freeze_duration),
+  if (!window(odom_freeze_start, odom_freeze_duration))
+    return bad("odom_freeze_start/duration", pair(odom_freeze_start, odom_freeze_duration),
                "must be finite, duration >= 0 (start < 0: no freeze)");
   return {};
 }

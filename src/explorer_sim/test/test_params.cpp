@@ -1,4 +1,7 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 #include <yaml-cpp/yaml.h>
 
 #include <map>
@@ -122,6 +125,18 @@ TEST(Params, BadValuesAreNamed)
   p = SimulatorParams();
   p.speed_factor = -2.0;
   EXPECT_NE(p.validate().find("speed_factor"), std::string::npos);
+  // The fault windows: each named, with both of its values.
+  p = SimulatorParams();
+  p.lidar_outage_duration = -1.0;
+  EXPECT_NE(p.validate().find("lidar_outage_start/duration = -1.000000, -1.000000"), std::string::npos)
+      << p.validate();
+  p = SimulatorParams();
+  p.odom_outage_start = std::nan("");
+  EXPECT_NE(p.validate().find("odom_outage_start/duration"), std::string::npos) << p.validate();
+  p = SimulatorParams();
+  p.odom_freeze_duration = std::numeric_limits<double>::infinity();
+  EXPECT_NE(p.validate().find("odom_freeze_start/duration"), std::string::npos) << p.validate();
+  EXPECT_NE(p.validate().find("no freeze"), std::string::npos) << p.validate();
 }
 
 int main(int argc, char** argv)

@@ -135,7 +135,11 @@ protected:
         });
     status_sub_ = nh.subscribe<explorer_msgs::ExplorationStatus>(
         "/explorer/status", 100,
-        [this](const explorer_msgs::ExplorationStatus::ConstPtr& m) { w_.statuses.push_back(*m); });
+        [this](const explorer_msgs::ExplorationStatus::ConstPtr& m) {
+          w_.statuses.push_back(*m);
+          paused_during_teleop_ = paused_during_teleop_ || (teleopActive(m->header.stamp) &&
+                                                            m->state == explorer_msgs::ExplorationStatus::PAUSED);
+        });
     frontier_sub_ = nh.subscribe<explorer_msgs::FrontierArray>(
         "/frontiers/frontiers", 1, [this](const explorer_msgs::FrontierArray::ConstPtr& m) { w_.frontiers = *m; });
     contact_sub_ = nh.subscribe<std_msgs::UInt32>("/sim/contact_count", 10,
@@ -162,7 +166,7 @@ protected:
     if (event.getPublisherName() == ros::this_node::getName() || teleop_start_.isZero())
       return;
     const ros::Time now = ros::Time::now();
-    if (now >= teleop_start_ + ros::Duration(0.5) && now <= teleop_start_ + ros::Duration(teleop_duration_))
+    if (teleopActive(now - ros::Duration(0.5)) && teleopActive(now))
       ++stack_cmds_during_teleop_;
   }
 
@@ -185,9 +189,12 @@ protected:
     geometry_msgs::Twist turn;
     turn.angular.z = 0.5;
     teleop_pub_.publish(turn);
-    for (const auto& st : w_.statuses)
-      paused_during_teleop_ = paused_during_teleop_ ||
-                              (st.header.stamp >= teleop_start_ && st.state == explorer_msgs::ExplorationStatus::PAUSED);
+  }
+
+  /// Whether `t` lies in the teleop window (once it has begun).
+  bool teleopActive(const ros::Time& t) const
+  {
+    return !teleop_start_.isZero() && t >= teleop_start_ && t <= teleop_start_ + ros::Duration(teleop_duration_);
   }
 
   /// Spins until `until()` holds or wall_timeout passes; false on timeout.

@@ -98,6 +98,7 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   uint64_t* __restrict fo = frontier_.data() + o;
   uint64_t* __restrict co = clear_.data() + o;
   uint64_t* __restrict dout = dilated_.data() + o;
+  uint64_t* __restrict eo = edge_.data() + o;
   long count = 0;
   if (!collect)  // update(): the frontier count follows the rows that are redone
     for (int k = 0; k < words; ++k)
@@ -106,7 +107,9 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   {
     const uint64_t f = fr[k];
     const uint64_t infl = inflated[k];
-    fo[k] = f & (same[k] | above[k] | below[k]) & ~infl;
+    const uint64_t near_unknown = f & (same[k] | above[k] | below[k]);
+    fo[k] = near_unknown & ~infl;
+    eo[k] = near_unknown & infl;
     co[k] = f & ~infl;
     dout[k] = f & infl;
   }
@@ -115,12 +118,15 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   {
     std::fill(co, co + words, 0);
     std::fill(dout, dout + words, 0);
+    std::fill(eo, eo + words, 0);
   }
   const uint64_t last_bit = 1ull << ((w - 1) & 63);
   co[0] &= ~1ull;
   dout[0] &= ~1ull;
+  eo[0] &= ~1ull;
   co[(w - 1) >> 6] &= ~last_bit;
   dout[(w - 1) >> 6] &= ~last_bit;
+  eo[(w - 1) >> 6] &= ~last_bit;
   if (collect)
   {
     for (int k = 0; k < words; ++k)
@@ -200,10 +206,70 @@ void FrontierDetector::emitComponent(std::vector<Cell>& cells, uint32_t key, std
 {
   // The size threshold is a length: cells x resolution, independent of the map's resolution.
   const double min_cells = params_.min_frontier_length / geometry_.resolution;
+  bool narrow = false;
   if (static_cast<double>(cells.size()) < min_cells - 1e-9)
-    return;
-  splitAndEmit(cells, out);
+  {
+    if (!params_.narrow_frontiers || cells.empty() ||
+        static_cast<double>(narrowExtent(cells, narrowReach())) < min_cells - 1e-9)
+      return;
+    narrow = true;
+  }
+  const std::size_t first = out.size();
+  splitAndEmit(cells, out);  // a narrow cluster is shorter than max_frontier_extent: one frontier
+  for (std::size_t i = first; i < out.size(); ++i)
+    out[i].narrow = narrow;
   keys.resize(out.size(), key);
+}
+
+int FrontierDetector::narrowReach() const
+{
+  return static_cast<int>(std::ceil(params_.min_frontier_length / geometry_.resolution - 1e-9));
+}
+
+std::size_t FrontierDetector::narrowExtent(const std::vector<Cell>& cells, int reach) const
+{
+  // A flood over a small window (the cluster's box grown by `reach`): the cluster's own cells,
+  // then the dilated frontier cells connected to them. Bounded to the window, so that the answer
+  // depends on the map near the cluster only (update() relies on that).
+  Cell lo = cells[0], hi = cells[0];
+  for (const Cell& c : cells)
+  {
+    lo.x = std::min(lo.x, c.x);
+    lo.y = std::min(lo.y, c.y);
+    hi.x = std::max(hi.x, c.x);
+    hi.y = std::max(hi.y, c.y);
+  }
+  const int x0 = std::max(0, lo.x - reach), y0 = std::max(0, lo.y - reach);
+  const int x1 = std::min(geometry_.width - 1, hi.x + reach), y1 = std::min(geometry_.height - 1, hi.y + reach);
+  const int ww = x1 - x0 + 1;
+  std::vector<uint8_t> seen(static_cast<std::size_t>(ww) * (y1 - y0 + 1), 0);
+  std::vector<Cell> stack;
+  stack.reserve(cells.size() * 4);
+  for (const Cell& c : cells)
+  {
+    seen[static_cast<std::size_t>(c.y - y0) * ww + (c.x - x0)] = 1;
+    stack.push_back(c);
+  }
+  std::size_t count = cells.size();
+  while (!stack.empty())
+  {
+    const Cell u = stack.back();
+    stack.pop_back();
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int vx = u.x + dx, vy = u.y + dy;
+        if (vx < x0 || vy < y0 || vx > x1 || vy > y1)
+          continue;
+        uint8_t& s = seen[static_cast<std::size_t>(vy - y0) * ww + (vx - x0)];
+        if (s || !test(edge_, bit(vx, vy)))
+          continue;
+        s = 1;
+        ++count;
+        stack.push_back(Cell{vx, vy});
+      }
+  }
+  return count;
 }
 
 void FrontierDetector::cluster(std::vector<Frontier>& frontiers)
@@ -426,7 +492,7 @@ bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
     words_ = explorer_core::packedWords(g.width);
     row_bits_ = row_bits;
     const std::size_t n = static_cast<std::size_t>(words_) * g.height;
-    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &visited_, &flood_})
+    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &edge_, &visited_, &flood_})
       m->assign(n, 0);
     dist_.resize(row_bits_ * g.height);  // left unwritten (see HugePageAllocator::construct)
     unknown_h_.assign(3 * static_cast<std::size_t>(words_), 0);
@@ -492,8 +558,11 @@ bool FrontierDetector::update(const OccupancyGrid& grid, const cv::Rect& changed
   }
   // Frontier bits changed only inside [x0, x1] x [y0, y1]; a component is affected when it has a
   // cell in that region grown by one (8-connectivity), either before or after the change.
-  const int ax0 = std::max(0, x0 - 1), ax1 = std::min(w - 1, x1 + 1);
-  const int ay0 = std::max(0, y0 - 1), ay1 = std::min(h - 1, y1 + 1);
+  // Whether a short component is narrow depends on the dilated frontier cells within
+  // narrowReach() of it: with narrow frontiers, components that near the region are redone too.
+  const int near = 1 + (params_.narrow_frontiers ? narrowReach() : 0);
+  const int ax0 = std::max(0, x0 - near), ax1 = std::min(w - 1, x1 + near);
+  const int ay0 = std::max(0, y0 - near), ay1 = std::min(h - 1, y1 + near);
   auto inRegion = [&](const Cell& c) { return c.x >= ax0 && c.x <= ax1 && c.y >= ay0 && c.y <= ay1; };
   std::vector<uint32_t> affected;
   for (std::size_t i = 0; i < frontiers.size(); ++i)

@@ -57,6 +57,7 @@ bool FrontierParams::validate(std::string* why) const
   finite_nonneg("min_frontier_length", min_frontier_length);
   if (s.str().empty() && !(std::isfinite(max_frontier_extent) && max_frontier_extent > 0.0))
     s << "max_frontier_extent " << max_frontier_extent << " must be > 0";
+  finite_nonneg("min_narrow_gain", min_narrow_gain);
   finite_nonneg("viewpoint_search_radius", viewpoint_search_radius);
   if (s.str().empty() && !(std::isfinite(sensor_range) && sensor_range > 0.0 && sensor_range <= 100.0))
     s << "sensor_range " << sensor_range << " must be in (0, 100] m";

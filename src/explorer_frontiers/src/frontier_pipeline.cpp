@@ -95,6 +95,16 @@ FrontierResult FrontierPipeline::update(const explorer_core::Pose2D& robot, doub
   if (result.status != ReachStatus::kOk)
     return result;
   detector_.computeGain(result.frontiers);
+  // A narrow frontier (a door the dilation nearly closes) is a goal only when the robot can get
+  // there and it shows enough unknown area; the same few clear cells beside a wall or a block
+  // that the lidar only grazed show little.
+  const double cell_area = grid_.geometry.resolution * grid_.geometry.resolution;
+  result.frontiers.erase(std::remove_if(result.frontiers.begin(), result.frontiers.end(),
+                                        [&](const Frontier& f) {
+                                          return f.narrow && (!f.reachable || f.information_gain * cell_area <
+                                                                                  params_.min_narrow_gain);
+                                        }),
+                         result.frontiers.end());
   result.selected = selector_.select(result.frontiers, robot, grid_.geometry.resolution, now);
   return result;
 }

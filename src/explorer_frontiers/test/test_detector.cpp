@@ -189,6 +189,101 @@ TEST(Clustering, CountsMinimumSizeAndSplitting)
   }
 }
 
+namespace
+{
+/// A 6 x 4 m map at 0.05 m: a known room (x < 3 m) whose wall (x = 3.0-3.1 m) has an 11-cell
+/// (0.55 m) opening; behind it either a large unknown room or, with `closet`, a 0.45 x 0.55 m
+/// pocket closed by walls that the lidar never looked into.
+OccupancyGrid doorMap(bool closet)
+{
+  OccupancyGrid g = makeGrid(120, 80, kUnknown, 0.05);
+  fillRect(g, 0, 0, 61, 79, kOccupied);
+  fillRect(g, 1, 1, 59, 78, kFree);
+  fillRect(g, 60, 35, 61, 45, kUnknown);  // the opening, not yet seen through
+  if (closet)
+  {
+    fillRect(g, 60, 34, 70, 34, kOccupied);
+    fillRect(g, 60, 46, 70, 46, kOccupied);
+    fillRect(g, 70, 34, 70, 46, kOccupied);
+  }
+  return g;
+}
+}  // namespace
+
+TEST(Clustering, ANarrowDoorIsAFrontierWhenItsClearMiddleIsShort)
+{
+  // The Kobuki's dilation (0.217 m) leaves 3 clear frontier cells (0.15 m) in front of a 0.55 m
+  // door, less than min_frontier_length (0.5 m); with the 10 dilated frontier cells beside them
+  // the frontier is 0.65 m long: a narrow frontier, with its viewpoint on a clear cell.
+  FrontierParams p;
+  ASSERT_NEAR(p.inflationRadius(), 0.217, 0.01);
+  ASSERT_DOUBLE_EQ(p.min_frontier_length, 0.5);
+  const OccupancyGrid g = doorMap(false);
+  std::vector<Frontier> fs;
+  std::string err;
+  FrontierDetector d(p);
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  ASSERT_EQ(fs.size(), 1u);
+  EXPECT_TRUE(fs[0].narrow);
+  EXPECT_EQ(fs[0].size(), 3u);
+  for (const Frontier& f : fs)
+    for (const Cell& c : f.cells)
+      EXPECT_TRUE(d.isClear(c)) << c.x << "," << c.y;
+  EXPECT_EQ(fs[0].median_cell.x, 59);
+  EXPECT_EQ(fs[0].median_cell.y, 40);
+
+  p.narrow_frontiers = false;  // as before: the door's frontier is dropped, the room never entered
+  FrontierDetector off(p);
+  ASSERT_TRUE(off.detect(g, fs, err)) << err;
+  EXPECT_TRUE(fs.empty());
+
+  // A short clear cluster with no dilated frontier cells beside it stays noise: one unknown cell
+  // in the middle of the room (8 frontier cells, 0.4 m).
+  OccupancyGrid speck = doorMap(false);
+  fillRect(speck, 60, 35, 61, 45, kOccupied);
+  speck.at(30, 40) = kUnknown;
+  p.narrow_frontiers = true;
+  FrontierDetector noise(p);
+  ASSERT_TRUE(noise.detect(speck, fs, err)) << err;
+  EXPECT_EQ(noise.frontierCellCount(), 8u);
+  EXPECT_TRUE(fs.empty());
+}
+
+TEST(Clustering, ANarrowFrontierIsKeptOnlyWhenItShowsEnoughUnknownArea)
+{
+  // Through the door lies an unknown room of 3 x 4 m: the narrow frontier is a goal. Behind the
+  // same opening a closed 0.25 m2 pocket (a recess, the face of a block) shows too little.
+  FrontierParams p;
+  p.min_distance = 0.0;
+  std::string err;
+  const Pose2D robot{1.0, 2.0, 0.0};
+  {
+    FrontierPipeline pipe(p);
+    ASSERT_TRUE(pipe.setMap(doorMap(false), err)) << err;
+    const FrontierResult r = pipe.update(robot, 0.0);
+    ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+    ASSERT_EQ(r.frontiers.size(), 1u);
+    EXPECT_TRUE(r.frontiers[0].narrow);
+    EXPECT_TRUE(r.frontiers[0].reachable);
+    EXPECT_GE(r.frontiers[0].information_gain * 0.05 * 0.05, p.min_narrow_gain);
+    EXPECT_EQ(r.selected, 0);
+  }
+  {
+    FrontierPipeline pipe(p);
+    ASSERT_TRUE(pipe.setMap(doorMap(true), err)) << err;
+    ASSERT_EQ(pipe.clusters().size(), 1u);  // detected, narrow ...
+    EXPECT_TRUE(pipe.clusters()[0].narrow);
+    const FrontierResult r = pipe.update(robot, 0.0);
+    ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+    EXPECT_TRUE(r.frontiers.empty());  // ... but not worth a visit
+    EXPECT_EQ(r.selected, -1);
+    p.min_narrow_gain = 0.1;  // a smaller threshold keeps it
+    FrontierPipeline lenient(p);
+    ASSERT_TRUE(lenient.setMap(doorMap(true), err)) << err;
+    EXPECT_EQ(lenient.update(robot, 0.0).frontiers.size(), 1u);
+  }
+}
+
 TEST(Viewpoints, FreeReachableAndBehindWallExcluded)
 {
   // Two rooms separated by a solid wall; each has a frontier (unknown strip on its far side).

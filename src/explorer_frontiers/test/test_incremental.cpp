@@ -12,6 +12,7 @@
 #include "explorer_frontiers/frontier_pipeline.h"
 
 using explorer_core::Cell;
+using explorer_core::kFree;
 using explorer_core::kUnknown;
 using explorer_core::OccupancyGrid;
 using explorer_core::Pose2D;
@@ -49,7 +50,7 @@ std::string difference(const std::vector<Frontier>& a, const std::vector<Frontie
                       p.viewpoint_cell == q.viewpoint_cell && p.viewpoint.x == q.viewpoint.x &&
                       p.viewpoint.y == q.viewpoint.y && p.viewpoint.yaw == q.viewpoint.yaw &&
                       p.reachable == q.reachable && p.path_distance == q.path_distance &&
-                      p.information_gain == q.information_gain;
+                      p.information_gain == q.information_gain && p.narrow == q.narrow;
     if (!same)
     {
       s << "frontier " << i << ": id " << p.id << "/" << q.id << ", " << p.cells.size() << "/" << q.cells.size()
@@ -159,6 +160,7 @@ void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, 
   std::string error;
   ASSERT_TRUE(inc.detect(grid, fi, error)) << error;
   std::uniform_int_distribution<int> edits(1, 4), grow(0, 3);
+  std::size_t narrow_seen = 0;  // narrow frontiers met, so that their update is checked too
   for (int step = 0; step < steps; ++step)
   {
     SCOPED_TRACE("step " + std::to_string(step));
@@ -181,6 +183,7 @@ void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, 
     ASSERT_TRUE(full.detect(grid, ff, error)) << error;
     ASSERT_EQ(inc.frontierCellCount(), full.frontierCellCount());
     ASSERT_EQ(difference(fi, ff), "");
+    narrow_seen += std::count_if(ff.begin(), ff.end(), [](const Frontier& f) { return f.narrow; });
     if (step % 5 == 0)
     {
       // The masks the wavefront reads were updated too: same reachability, viewpoints and gain.
@@ -193,6 +196,8 @@ void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, 
       ASSERT_EQ(difference(ri, rf), "");
     }
   }
+  if (p.narrow_frontiers && p.min_frontier_length > 0.0 && p.inflationRadius() > p.min_frontier_length / 2)
+    EXPECT_GT(narrow_seen, 0u) << "no narrow frontier met: the test does not check their update";
 }
 }  // namespace
 
@@ -221,6 +226,55 @@ TEST(IncrementalUpdate, EqualsFullDetectionWithOtherDilationRadii)
   none.robot_radius = 0.01;
   none.inflation_margin = 0.0;
   checkRandomEdits("office.yaml", 8, 43, 30, none);
+}
+
+TEST(IncrementalUpdate, EqualsFullDetectionAroundNarrowDoorsUnderSmallEdits)
+{
+  // Whether a short cluster is a narrow frontier depends on dilated frontier cells up to
+  // min_frontier_length away, beyond what a change of its own cells reaches: small edits near
+  // doors of 0.45-0.75 m (the shipped parameters), where such clusters live.
+  FrontierParams p;  // shipped: 0.217 m dilation, 0.5 m minimum, narrow frontiers on
+  OccupancyGrid truth(explorer_core::GridGeometry{200, 120, 0.05, 0.0, 0.0}, kFree);
+  for (int x : {40, 80, 120, 160})
+  {
+    for (int y = 0; y < 120; ++y)
+      truth.at(x, y) = 100;
+    for (int d = 0; d < 3; ++d)  // three doors in each wall, 9 to 15 cells wide
+    {
+      const int y0 = 10 + 38 * d + (x / 40) % 3, width = 9 + (x / 40 + 2 * d) % 7;
+      for (int y = y0; y < y0 + width; ++y)
+        truth.at(x, y) = kFree;
+    }
+  }
+  std::mt19937 rng(61);
+  OccupancyGrid grid = truth;
+  for (int y = 0; y < 120; ++y)  // the rooms behind each wall unknown at first, in part
+    for (int x = 0; x < 200; ++x)
+      if ((x / 40) % 2 == 1 && x % 40 > 3)
+        grid.at(x, y) = kUnknown;
+  FrontierDetector inc(p), full(p);
+  std::vector<Frontier> fi, ff;
+  std::string error;
+  ASSERT_TRUE(inc.detect(grid, fi, error)) << error;
+  std::uniform_int_distribution<int> ux(0, 199), uy(0, 119), side(1, 6), kind(0, 2);
+  std::size_t narrow_seen = 0;
+  for (int step = 0; step < 3000; ++step)
+  {
+    SCOPED_TRACE("step " + std::to_string(step));
+    const OccupancyGrid previous = grid;
+    const cv::Rect box = cv::Rect(ux(rng), uy(rng), side(rng), side(rng)) & cv::Rect(0, 0, 200, 120);
+    const int k = kind(rng);
+    for (int y = box.y; y < box.y + box.height; ++y)
+      for (int x = box.x; x < box.x + box.width; ++x)
+        grid.at(x, y) = k == 0 ? truth.at(x, y) : (k == 1 ? kUnknown : grid.at(x, y));
+    if (k == 2)
+      grid.at(box.x, box.y) = 100;  // a speck of noise
+    ASSERT_TRUE(inc.update(grid, changedRegion(previous, grid), fi, error)) << error;
+    ASSERT_TRUE(full.detect(grid, ff, error)) << error;
+    ASSERT_EQ(difference(fi, ff), "");
+    narrow_seen += std::count_if(ff.begin(), ff.end(), [](const Frontier& f) { return f.narrow; });
+  }
+  EXPECT_GT(narrow_seen, 0u);
 }
 
 TEST(IncrementalUpdate, NoChangeKeepsTheResult)

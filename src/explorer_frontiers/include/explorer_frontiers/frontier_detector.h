@@ -84,6 +84,7 @@ struct Frontier
   double heading_change{0.0};          ///< |turn| [rad] to face the viewpoint from the robot's heading
   double cost{0.0};                    ///< selection cost, lower is better (see frontier_selection.h)
   bool blacklisted{false};             ///< near a failed goal: never selected
+  bool narrow{false};                  ///< a narrow frontier (FrontierParams::narrow_frontiers)
 
   std::size_t size() const { return cells.size(); }
 };
@@ -108,7 +109,14 @@ const char* toString(ReachStatus s);
  *     dilated obstacles) is never a frontier cell: the robot could not stand there. Free, unknown
  *     and occupied come from the thresholds, so probabilistic SLAM maps work (12 is free).
  *  2. Clustering. 8-connected components of frontier cells, with size, bounding box and centroid.
- *     Clusters shorter than min_frontier_length [m] are noise and dropped; clusters whose bounding
+ *     Clusters shorter than min_frontier_length [m] are noise and dropped, unless they are narrow:
+ *     a short cluster whose frontier goes on through free cells inside the dilated obstacles
+ *     (within min_frontier_length of the cluster) to that length in all, as across a door of
+ *     0.5-0.7 m, whose jambs' dilation leaves a clear middle of a few cells. A narrow frontier
+ *     keeps its clear cells only (its viewpoint is where the robot can stand), is never split,
+ *     and FrontierPipeline keeps it only when it is reachable and shows min_narrow_gain of
+ *     unknown area: a wall that the lidar only grazed, or the face of a solid block, hides
+ *     little. Clusters whose bounding
  *     box diagonal exceeds max_frontier_extent are cut into equal lengths along their principal
  *     axis (again where a piece still does not fit), so a long corridor frontier gives several goals.
  *  3. Viewpoint. The median cell along the cluster's principal axis. It is free and outside the
@@ -195,6 +203,11 @@ private:
   void cluster(std::vector<Frontier>& frontiers);
   void emitComponent(std::vector<explorer_core::Cell>& cells, uint32_t key, std::vector<Frontier>& out,
                      std::vector<uint32_t>& keys) const;
+  /// Cells within `reach` (Chebyshev, cells) of the bounding box of `cells` that are `cells` or
+  /// dilated frontier cells connected to them (8-connected) through dilated frontier cells.
+  std::size_t narrowExtent(const std::vector<explorer_core::Cell>& cells, int reach) const;
+  /// How far [cells] from a cluster narrowExtent looks: a function of min_frontier_length only.
+  int narrowReach() const;
   void splitAndEmit(std::vector<explorer_core::Cell>& cells, std::vector<Frontier>& out) const;
   void resetWavefront();
   void wavefront(const std::vector<std::size_t>& starts);
@@ -222,6 +235,7 @@ private:
   std::vector<uint64_t> frontier_;  ///< frontier cells
   std::vector<uint64_t> clear_;     ///< free, outside the dilated obstacles, not on the border
   std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
+  std::vector<uint64_t> edge_;      ///< frontier cells (as frontier_) but inside the dilated obstacles
   std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
   std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
   std::vector<uint64_t> unknown_h_;  ///< ring of 3 rows of unknown_ dilated by one cell horizontally

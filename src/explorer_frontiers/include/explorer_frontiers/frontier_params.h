@@ -37,6 +37,12 @@ struct FrontierParams
   // Clustering (8-connected components of frontier cells).
   double min_frontier_length{0.5};  ///< [m] clusters with fewer cells x resolution are dropped
   double max_frontier_extent{3.0};  ///< [m] clusters whose bounding-box diagonal exceeds this are split
+  /// A cluster shorter than min_frontier_length whose frontier goes on through the dilated
+  /// obstacles (a door the dilation nearly closes: its clear middle is a few cells, its jambs'
+  /// dilation the rest) is a *narrow* frontier when its clear and dilated cells together are that
+  /// long; it is kept only when reachable and its viewpoint sees at least min_narrow_gain.
+  bool narrow_frontiers{true};
+  double min_narrow_gain{2.0};  ///< [m2] of unknown area seen from a narrow frontier's viewpoint
 
   // Viewpoints.
   double viewpoint_search_radius{1.0};  ///< [m] around the median cell, for a free, clear, reachable cell
@@ -78,6 +84,8 @@ struct FrontierParams
     get("neighbourhood", neighbourhood);
     get("min_frontier_length", min_frontier_length);
     get("max_frontier_extent", max_frontier_extent);
+    get("narrow_frontiers", narrow_frontiers);
+    get("min_narrow_gain", min_narrow_gain);
     get("viewpoint_search_radius", viewpoint_search_radius);
     get("sensor_range", sensor_range);
     get("gain_rays", gain_rays);

@@ -58,6 +58,7 @@ public:
   const std::vector<Frontier>& clusters() const { return clusters_; }
 
   /// Reachability from `robot` (map frame), gain and ranking; `now` [s] is the caller's clock.
+  /// Narrow frontiers that are unreachable or show less than min_narrow_gain are left out.
   FrontierResult update(const explorer_core::Pose2D& robot, double now);
 
   FrontierSelector& selector() { return selector_; }

@@ -835,44 +835,64 @@ ReachStatus FrontierDetector::computeReachability(const explorer_core::Pose2D& r
   return ReachStatus::kOk;
 }
 
+bool FrontierDetector::nearestReachableClear(const Cell& m, int r, Cell& best) const
+{
+  // Nearest reachable clear cell to m (Euclidean) within r cells, ties to the lowest row, then
+  // column; rows are scanned a word at a time.
+  const GridGeometry& g = grid_->geometry;
+  const int xa = std::max(0, m.x - r), xb = std::min(g.width - 1, m.x + r);
+  long best_d2 = -1;
+  for (int y = std::max(0, m.y - r); y <= std::min(g.height - 1, m.y + r); ++y)
+  {
+    const long dy = y - m.y;
+    for (int k = xa >> 6; k <= xb >> 6; ++k)
+    {
+      const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
+      uint64_t bits = visited_[o] & clear_[o];
+      if (k == xa >> 6)
+        bits &= ~0ull << (xa & 63);
+      if (k == xb >> 6 && (xb & 63) != 63)
+        bits &= (2ull << (xb & 63)) - 1;
+      for (; bits; bits &= bits - 1)
+      {
+        const long dx = k * 64 + __builtin_ctzll(bits) - m.x;
+        const long d2 = dx * dx + dy * dy;
+        if (d2 > static_cast<long>(r) * r || (best_d2 >= 0 && d2 >= best_d2))
+          continue;
+        best_d2 = d2;
+        best = Cell{m.x + static_cast<int>(dx), y};
+      }
+    }
+  }
+  return best_d2 >= 0;
+}
+
 void FrontierDetector::placeViewpoint(Frontier& f)
 {
   const GridGeometry& g = grid_->geometry;
+  const int r = static_cast<int>(std::ceil(params_.viewpoint_search_radius / g.resolution));
   Cell best = f.median_cell;
-  const std::size_t mb = bit(best.x, best.y);
-  if (!test(visited_, mb) || !test(clear_, mb))
+  bool found = false;
+  if (f.narrow && params_.narrow_standoff > 0.0)
   {
-    // Nearest reachable clear cell to the median cell (Euclidean) within the search radius, ties
-    // to the lowest row, then column; rows are scanned a word at a time.
-    const int r = static_cast<int>(std::ceil(params_.viewpoint_search_radius / g.resolution));
-    const Cell m = f.median_cell;
-    const int xa = std::max(0, m.x - r), xb = std::min(g.width - 1, m.x + r);
-    long best_d2 = -1;
-    for (int y = std::max(0, m.y - r); y <= std::min(g.height - 1, m.y + r); ++y)
-    {
-      const long dy = y - m.y;
-      for (int k = xa >> 6; k <= xb >> 6; ++k)
-      {
-        const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
-        uint64_t bits = visited_[o] & clear_[o];
-        if (k == xa >> 6)
-          bits &= ~0ull << (xa & 63);
-        if (k == xb >> 6 && (xb & 63) != 63)
-          bits &= (2ull << (xb & 63)) - 1;
-        for (; bits; bits &= bits - 1)
-        {
-          const long dx = k * 64 + __builtin_ctzll(bits) - m.x;
-          const long d2 = dx * dx + dy * dy;
-          if (d2 > static_cast<long>(r) * r || (best_d2 >= 0 && d2 >= best_d2))
-            continue;
-          best_d2 = d2;
-          best = Cell{m.x + static_cast<int>(dx), y};
-        }
-      }
-    }
-    if (best_d2 < 0)
-      return;  // unreachable
+    // A narrow frontier is looked through from in front of it, not stood in: a door shows the
+    // room behind it from there, and an opening that the robot could hardly enter (a recess
+    // between two blocks) is seen as well as it can be, so that the goal succeeds and the frontier
+    // counts as visited.
+    const double normal = frontierNormalYaw(f);
+    const double sx = g.cellCenterX(f.median_cell.x) - params_.narrow_standoff * std::cos(normal);
+    const double sy = g.cellCenterY(f.median_cell.y) - params_.narrow_standoff * std::sin(normal);
+    if (g.containsWorld(sx, sy))
+      found = nearestReachableClear(g.worldToCell(sx, sy), r, best);
   }
+  if (!found)
+  {
+    best = f.median_cell;
+    const std::size_t mb = bit(best.x, best.y);
+    found = (test(visited_, mb) && test(clear_, mb)) || nearestReachableClear(f.median_cell, r, best);
+  }
+  if (!found)
+    return;  // unreachable
   f.reachable = true;
   f.viewpoint_cell = best;
   f.path_distance = dist_[bit(best.x, best.y)] * (g.resolution / kStraight);

@@ -58,6 +58,7 @@ bool FrontierParams::validate(std::string* why) const
   if (s.str().empty() && !(std::isfinite(max_frontier_extent) && max_frontier_extent > 0.0))
     s << "max_frontier_extent " << max_frontier_extent << " must be > 0";
   finite_nonneg("min_narrow_gain", min_narrow_gain);
+  finite_nonneg("narrow_standoff", narrow_standoff);
   finite_nonneg("viewpoint_search_radius", viewpoint_search_radius);
   if (s.str().empty() && !(std::isfinite(sensor_range) && sensor_range > 0.0 && sensor_range <= 100.0))
     s << "sensor_range " << sensor_range << " must be in (0, 100] m";

@@ -267,6 +267,10 @@ TEST(Clustering, ANarrowFrontierIsKeptOnlyWhenItShowsEnoughUnknownArea)
     EXPECT_TRUE(r.frontiers[0].reachable);
     EXPECT_GE(r.frontiers[0].information_gain * 0.05 * 0.05, p.min_narrow_gain);
     EXPECT_EQ(r.selected, 0);
+    // Looked through from narrow_standoff (0.6 m) in front of the door, facing it.
+    EXPECT_NEAR(r.frontiers[0].viewpoint.x, 59.5 * 0.05 - p.narrow_standoff, 0.051);
+    EXPECT_NEAR(r.frontiers[0].viewpoint.y, 40.5 * 0.05, 0.051);
+    EXPECT_NEAR(r.frontiers[0].viewpoint.yaw, 0.0, 0.1);
   }
   {
     FrontierPipeline pipe(p);

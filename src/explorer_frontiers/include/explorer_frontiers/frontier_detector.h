@@ -212,6 +212,8 @@ private:
   void resetWavefront();
   void wavefront(const std::vector<std::size_t>& starts);
   void placeViewpoint(Frontier& f);
+  /// The reachable clear cell nearest to `m` within `r` cells (after the wavefront); false if none.
+  bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;
   double frontierNormalYaw(const Frontier& f) const;
 
   FrontierParams params_;

@@ -42,7 +42,10 @@ struct FrontierParams
   /// dilation the rest) is a *narrow* frontier when its clear and dilated cells together are that
   /// long; it is kept only when reachable and its viewpoint sees at least min_narrow_gain.
   bool narrow_frontiers{true};
-  double min_narrow_gain{2.0};  ///< [m2] of unknown area seen from a narrow frontier's viewpoint
+  double min_narrow_gain{1.0};  ///< [m2] of unknown area seen from a narrow frontier's viewpoint
+  /// [m] a narrow frontier's viewpoint: the reachable clear cell nearest to this far in front of
+  /// it (against its normal), not the frontier itself; 0: at the frontier like the others.
+  double narrow_standoff{0.6};
 
   // Viewpoints.
   double viewpoint_search_radius{1.0};  ///< [m] around the median cell, for a free, clear, reachable cell
@@ -86,6 +89,7 @@ struct FrontierParams
     get("max_frontier_extent", max_frontier_extent);
     get("narrow_frontiers", narrow_frontiers);
     get("min_narrow_gain", min_narrow_gain);
+    get("narrow_standoff", narrow_standoff);
     get("viewpoint_search_radius", viewpoint_search_radius);
     get("sensor_range", sensor_range);
     get("gain_rays", gain_rays);

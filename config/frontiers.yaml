@@ -17,8 +17,8 @@ min_frontier_length: 0.5     # [m] shorter clusters are noise, or slots the robo
 max_frontier_extent: 3.0     # [m] longer clusters are split into several goals
 narrow_frontiers: true       # a shorter cluster whose frontier goes on through the dilated obstacles
                              # to min_frontier_length (a 0.5-0.7 m door) is a narrow frontier ...
-min_narrow_gain: 1.0         # [m2] ... kept when reachable and its viewpoint sees this much unknown;
-narrow_standoff: 0.6         # [m] its viewpoint this far in front of it: looked through, not entered
+min_narrow_gain: 2.0         # [m2] ... kept when reachable and its viewpoint sees this much unknown;
+narrow_standoff: 0.4         # [m] its viewpoint this far in front of it: looked through, not entered
 viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the median cell
 
 # Information gain: unknown cells seen from the viewpoint by gain_rays rays up to sensor_range.

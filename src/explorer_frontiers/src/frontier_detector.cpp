@@ -907,6 +907,30 @@ void FrontierDetector::placeViewpoint(Frontier& f)
     f.viewpoint.yaw = std::atan2(f.median_cell.y - best.y, f.median_cell.x - best.x);
 }
 
+void FrontierDetector::knownBox(Cell& lo, Cell& hi) const
+{
+  // From the packed unknown mask: a row holds a known cell where a word is not all unknown (the
+  // padding bits of the last word are 0, i.e. read as known, so they are masked off).
+  const int w = geometry_.width;
+  const uint64_t last_mask = (w & 63) ? (1ull << (w & 63)) - 1 : ~0ull;
+  lo = Cell{w, geometry_.height};
+  hi = Cell{-1, -1};
+  for (int y = 0; y < geometry_.height; ++y)
+  {
+    const uint64_t* row = unknown_.data() + static_cast<std::size_t>(y) * words_;
+    for (int k = 0; k < words_; ++k)
+    {
+      const uint64_t known = ~row[k] & (k == words_ - 1 ? last_mask : ~0ull);
+      if (!known)
+        continue;
+      lo.x = std::min(lo.x, k * 64 + __builtin_ctzll(known));
+      hi.x = std::max(hi.x, k * 64 + 63 - __builtin_clzll(known));
+      lo.y = std::min(lo.y, y);
+      hi.y = y;
+    }
+  }
+}
+
 double FrontierDetector::pathDistance(const Cell& c) const
 {
   if (!reach_valid_ || !grid_ || !geometry_.contains(c))
@@ -948,6 +972,13 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   gain_stamp_.assign(static_cast<std::size_t>(side) * side, 0);
   gain_generation_ = 0;
   const int8_t* data = grid_->data.data();
+  // A narrow frontier's gain counts only unknown cells within the bounding box of the known cells:
+  // what lies beyond the mapped extent is as likely the outside of the building (behind a block
+  // against its outer wall) as a room, and the few clear cells of a narrow frontier are found
+  // beside such blocks as often as in doors.
+  Cell known_lo{0, 0}, known_hi{g.width - 1, g.height - 1};
+  if (std::any_of(frontiers.begin(), frontiers.end(), [](const Frontier& f) { return f.narrow && f.reachable; }))
+    knownBox(known_lo, known_hi);
   for (Frontier& f : frontiers)
   {
     f.information_gain = 0.0;
@@ -955,6 +986,8 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
       continue;
     const uint32_t gen = ++gain_generation_;
     const Cell o = f.viewpoint_cell;
+    const Cell lo = f.narrow ? known_lo : Cell{0, 0};
+    const Cell hi = f.narrow ? known_hi : Cell{g.width - 1, g.height - 1};
     std::size_t count = 0;
     std::size_t i = 0;
     for (const std::size_t end : gain_ray_end_)
@@ -967,7 +1000,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
         const int8_t v = data[g.index(cx, cy)];
         if (thresholds_.isOccupied(v))
           break;
-        if (thresholds_.isUnknown(v))
+        if (thresholds_.isUnknown(v) && cx >= lo.x && cy >= lo.y && cx <= hi.x && cy <= hi.y)
         {
           const int wx = cx - o.x + r, wy = cy - o.y + r;
           if (wx >= 0 && wy >= 0 && wx < side && wy < side)

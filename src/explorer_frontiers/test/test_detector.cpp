@@ -192,14 +192,17 @@ TEST(Clustering, CountsMinimumSizeAndSplitting)
 namespace
 {
 /// A 6 x 4 m map at 0.05 m: a known room (x < 3 m) whose wall (x = 3.0-3.1 m) has an 11-cell
-/// (0.55 m) opening; behind it either a large unknown room or, with `closet`, a 0.45 x 0.55 m
-/// pocket closed by walls that the lidar never looked into.
-OccupancyGrid doorMap(bool closet)
+/// (0.55 m) opening; behind it either a large unknown room, whose far wall (x = 5.95 m) was seen
+/// from elsewhere, or, with `closet`, a 0.45 x 0.55 m pocket closed by walls that the lidar never
+/// looked into.
+OccupancyGrid doorMap(bool closet, bool far_wall = true)
 {
   OccupancyGrid g = makeGrid(120, 80, kUnknown, 0.05);
   fillRect(g, 0, 0, 61, 79, kOccupied);
   fillRect(g, 1, 1, 59, 78, kFree);
   fillRect(g, 60, 35, 61, 45, kUnknown);  // the opening, not yet seen through
+  if (far_wall)
+    fillRect(g, 119, 0, 119, 79, kOccupied);
   if (closet)
   {
     fillRect(g, 60, 34, 70, 34, kOccupied);
@@ -285,6 +288,14 @@ TEST(Clustering, ANarrowFrontierIsKeptOnlyWhenItShowsEnoughUnknownArea)
     FrontierPipeline lenient(p);
     ASSERT_TRUE(lenient.setMap(doorMap(true), err)) << err;
     EXPECT_EQ(lenient.update(robot, 0.0).frontiers.size(), 1u);
+  }
+  {
+    // Its gain counts only unknown cells within the bounding box of the known ones: behind a door
+    // at the edge of what is mapped (the far wall not seen), the room may as well be the outside
+    // of the building, as behind a block against an outer wall, and the narrow frontier stays out.
+    FrontierPipeline pipe(p);
+    ASSERT_TRUE(pipe.setMap(doorMap(false, false), err)) << err;
+    EXPECT_TRUE(pipe.update(robot, 0.0).frontiers.empty());
   }
 }
 

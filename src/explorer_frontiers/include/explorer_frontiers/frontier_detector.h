@@ -122,14 +122,17 @@ const char* toString(ReachStatus s);
  *  3. Viewpoint. The median cell along the cluster's principal axis. It is free and outside the
  *     dilated obstacles by construction; once reachability is known, an unreachable one is
  *     replaced by the nearest reachable cell within viewpoint_search_radius. The heading faces the
- *     unknown side of the frontier.
+ *     unknown side of the frontier. A narrow frontier's viewpoint is the reachable clear cell
+ *     nearest to narrow_standoff in front of it (against its normal), facing it: a door is looked
+ *     through from there, and a recess too narrow to enter is seen as well as it can be.
  *  4. Reachability. One wavefront (Dijkstra with 8-neighbour steps of 1 and sqrt(2) cells,
  *     bucket queue) from the clear cells under the robot's footprint over the free cells outside
  *     the dilated obstacles gives every viewpoint's reachability and path distance at once. A
  *     robot with no clear cell under it (inside the dilated zone) may leave it: the wavefront
  *     enters dilated cells only from dilated cells.
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
- *     the distinct unknown cells that are not hidden behind an obstacle.
+ *     the distinct unknown cells that are not hidden behind an obstacle; for a narrow frontier,
+ *     only those within the bounding box of the known cells.
  *
  * Cost: detection is one pass over the grid that packs each row 64 cells to a word
  * (explorer_core/bit_rows.h) and derives, a few word operations per 64 cells, the packed
@@ -214,6 +217,8 @@ private:
   void placeViewpoint(Frontier& f);
   /// The reachable clear cell nearest to `m` within `r` cells (after the wavefront); false if none.
   bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;
+  /// Inclusive bounding box of the known (free or occupied) cells; lo > hi when there is none.
+  void knownBox(explorer_core::Cell& lo, explorer_core::Cell& hi) const;
   double frontierNormalYaw(const Frontier& f) const;
 
   FrontierParams params_;

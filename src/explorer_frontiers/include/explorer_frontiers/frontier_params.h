@@ -42,10 +42,10 @@ struct FrontierParams
   /// dilation the rest) is a *narrow* frontier when its clear and dilated cells together are that
   /// long; it is kept only when reachable and its viewpoint sees at least min_narrow_gain.
   bool narrow_frontiers{true};
-  double min_narrow_gain{1.0};  ///< [m2] of unknown area seen from a narrow frontier's viewpoint
+  double min_narrow_gain{2.0};  ///< [m2] of unknown area seen from a narrow frontier's viewpoint
   /// [m] a narrow frontier's viewpoint: the reachable clear cell nearest to this far in front of
   /// it (against its normal), not the frontier itself; 0: at the frontier like the others.
-  double narrow_standoff{0.6};
+  double narrow_standoff{0.4};
 
   // Viewpoints.
   double viewpoint_search_radius{1.0};  ///< [m] around the median cell, for a free, clear, reachable cell

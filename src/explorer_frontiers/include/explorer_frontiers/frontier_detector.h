@@ -116,9 +116,9 @@ const char* toString(ReachStatus s);
  *     keeps its clear cells only (its viewpoint is where the robot can stand), is never split,
  *     and FrontierPipeline keeps it only when it is reachable and shows min_narrow_gain of
  *     unknown area: a wall that the lidar only grazed, or the face of a solid block, hides
- *     little. Clusters whose bounding
- *     box diagonal exceeds max_frontier_extent are cut into equal lengths along their principal
- *     axis (again where a piece still does not fit), so a long corridor frontier gives several goals.
+ *     little. Clusters whose bounding box diagonal exceeds max_frontier_extent are cut into equal
+ *     lengths along their principal axis (again where a piece still does not fit), so a long
+ *     corridor frontier gives several goals.
  *  3. Viewpoint. The median cell along the cluster's principal axis. It is free and outside the
  *     dilated obstacles by construction; once reachability is known, an unreachable one is
  *     replaced by the nearest reachable cell within viewpoint_search_radius. The heading faces the

@@ -48,7 +48,9 @@ struct FrontierParams
   double narrow_standoff{0.4};
 
   // Viewpoints.
-  double viewpoint_search_radius{1.0};  ///< [m] around the median cell, for a free, clear, reachable cell
+  /// [m] around the median cell (a narrow frontier's: its standoff point), for a free, clear,
+  /// reachable cell
+  double viewpoint_search_radius{1.0};
 
   // Information gain: unknown cells seen by `gain_rays` rays cast to `sensor_range`.
   double sensor_range{4.0};  ///< [m]

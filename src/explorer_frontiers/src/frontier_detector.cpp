@@ -201,6 +201,22 @@ struct UnionFind
 };
 }  // namespace
 
+namespace
+{
+/// Inclusive bounding box of a non-empty set of cells.
+void cellBox(const std::vector<Cell>& cells, Cell& lo, Cell& hi)
+{
+  lo = hi = cells[0];
+  for (const Cell& c : cells)
+  {
+    lo.x = std::min(lo.x, c.x);
+    lo.y = std::min(lo.y, c.y);
+    hi.x = std::max(hi.x, c.x);
+    hi.y = std::max(hi.y, c.y);
+  }
+}
+}  // namespace
+
 void FrontierDetector::emitComponent(std::vector<Cell>& cells, uint32_t key, std::vector<Frontier>& out,
                                      std::vector<uint32_t>& keys) const
 {
@@ -231,14 +247,8 @@ std::size_t FrontierDetector::narrowExtent(const std::vector<Cell>& cells, int r
   // A flood over a small window (the cluster's box grown by `reach`): the cluster's own cells,
   // then the dilated frontier cells connected to them. Bounded to the window, so that the answer
   // depends on the map near the cluster only (update() relies on that).
-  Cell lo = cells[0], hi = cells[0];
-  for (const Cell& c : cells)
-  {
-    lo.x = std::min(lo.x, c.x);
-    lo.y = std::min(lo.y, c.y);
-    hi.x = std::max(hi.x, c.x);
-    hi.y = std::max(hi.y, c.y);
-  }
+  Cell lo, hi;
+  cellBox(cells, lo, hi);
   const int x0 = std::max(0, lo.x - reach), y0 = std::max(0, lo.y - reach);
   const int x1 = std::min(geometry_.width - 1, hi.x + reach), y1 = std::min(geometry_.height - 1, hi.y + reach);
   const int ww = x1 - x0 + 1;
@@ -365,14 +375,8 @@ void principalAxis(const std::vector<Cell>& cells, double& mx, double& my, doubl
 void FrontierDetector::splitAndEmit(std::vector<Cell>& cells, std::vector<Frontier>& out) const
 {
   const GridGeometry& g = grid_->geometry;
-  Cell lo{cells[0].x, cells[0].y}, hi = lo;
-  for (const Cell& c : cells)
-  {
-    lo.x = std::min(lo.x, c.x);
-    lo.y = std::min(lo.y, c.y);
-    hi.x = std::max(hi.x, c.x);
-    hi.y = std::max(hi.y, c.y);
-  }
+  Cell lo, hi;
+  cellBox(cells, lo, hi);
   double mx, my, ax, ay;
   principalAxis(cells, mx, my, ax, ay);
   auto along = [&](const Cell& c) { return static_cast<float>((c.x - mx) * ax + (c.y - my) * ay); };

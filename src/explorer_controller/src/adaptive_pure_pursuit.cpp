@@ -271,8 +271,12 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
 
   // Regulated linear speed.
   const double heading_error = explorer_core::normalizeAngle(proj.tangent_yaw - robot.yaw);
+  const ClosingClearance closing =
+      closingClearance(kappa, arc.collision ? arc.contact_distance : check_length, p.collision_step, p.robot_radius,
+                       p.obstacle_slowdown_clearance, scan_points);
   const double scale = std::min({curvatureSpeedScale(kappa, p.regulated_min_radius),
-                                 proximitySpeedScale(arc.clearance, p.obstacle_slowdown_clearance),
+                                 proximitySpeedScale(closing.now, closing.ahead, p.obstacle_slowdown_clearance,
+                                                     p.obstacle_slowdown_approach),
                                  headingSpeedScale(heading_error, p.heading_slowdown_angle)});
   double v = std::max(cruise * scale, std::min(p.min_regulated_velocity, cruise));
   v = std::min(v, approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, cruise,

@@ -117,4 +117,44 @@ ArcCheck CollisionChecker::check(const explorer_core::Pose2D& pose, double kappa
   return out;
 }
 
+ClosingClearance closingClearance(double kappa, double length, double step, double robot_radius, double reach,
+                                  const std::vector<Point2>& points)
+{
+  ClosingClearance out;
+  const double within = length + robot_radius + reach;  // farther points are out of reach all along the arc
+  std::vector<Point2> near;
+  near.reserve(64);
+  double now2 = std::numeric_limits<double>::infinity();
+  for (const Point2& p : points)
+  {
+    const double d2 = p.x * p.x + p.y * p.y;
+    if (!std::isfinite(d2))
+      continue;
+    if (p.x >= 0.0)
+      now2 = std::min(now2, d2);
+    if (d2 <= within * within)
+      near.push_back(p);
+  }
+  out.now = std::sqrt(now2) - robot_radius;
+  if (near.empty())
+    return out;
+  const double reach_d = robot_radius + reach;
+  double ahead2 = reach_d * reach_d;
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  for (int k = 1; k <= n; ++k)
+  {
+    const explorer_core::Pose2D r = arcPose(kappa, std::min(length, k * step));
+    const double hx = std::cos(r.yaw), hy = std::sin(r.yaw);
+    for (const Point2& p : near)
+    {
+      const double dx = p.x - r.x, dy = p.y - r.y;
+      if (dx * hx + dy * hy <= 0.0)  // passed: beside or behind the pose
+        ahead2 = std::min(ahead2, dx * dx + dy * dy);
+    }
+  }
+  if (ahead2 < reach_d * reach_d)
+    out.ahead = std::sqrt(ahead2) - robot_radius;
+  return out;
+}
+
 }  // namespace explorer_controller

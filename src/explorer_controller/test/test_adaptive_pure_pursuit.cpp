@@ -310,20 +310,31 @@ TEST(AdaptivePurePursuit, ADoorNarrowerThanTheMarginIsCreptThroughWithTheRecover
   EXPECT_FALSE(driveThroughADoorIntoALeftTurn(p, least, jamb));
 }
 
-TEST(AdaptivePurePursuit, ObstacleBesideSlowsDownButDoesNotStop)
+TEST(AdaptivePurePursuit, AWallAlongsideDoesNotSlowItButAnObstacleTheArcClosesInOnDoes)
 {
   ControllerParams p;
-  AdaptivePurePursuit c(p);
-  ASSERT_TRUE(c.setPath(line(5.0), Pose2D{}, nullptr));
+  const auto settle = [&](const std::vector<Point2>& seen) {
+    AdaptivePurePursuit c(p);
+    EXPECT_TRUE(c.setPath(line(5.0), Pose2D{}, nullptr));
+    ControlOutput out;
+    for (int k = 0; k < 40; ++k)
+      out = c.compute(Pose2D{}, seen, 0.05);
+    EXPECT_EQ(out.state, ControllerState::TRACKING);
+    return out;
+  };
+  // A parallel wall 10 cm from the robot's edge (a corridor driven at the planner's margin).
   std::vector<Point2> wall;
-  for (double x = -1.0; x < 3.0; x += 0.02)
-    wall.push_back(Point2{x, p.robot_radius + 0.1});  // 10 cm clearance, parallel
-  ControlOutput out;
-  for (int k = 0; k < 40; ++k)
-    out = c.compute(Pose2D{}, wall, 0.05);
-  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  for (int i = -50; i < 150; ++i)
+    wall.push_back(Point2{0.02 * i, p.robot_radius + 0.1});
+  ControlOutput out = settle(wall);
   EXPECT_NEAR(out.clearance, 0.1, 1e-9);
+  EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
+  // A jamb 0.4 m ahead that the robot will pass 10 cm from: slower, by that clearance.
+  out = settle({Point2{0.4, p.robot_radius + 0.1}});
   EXPECT_NEAR(out.linear, p.desired_linear_velocity * 0.1 / p.obstacle_slowdown_clearance, 1e-9);
+  // The same jamb behind the robot: no slowdown.
+  out = settle({Point2{-0.4, p.robot_radius + 0.1}});
+  EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
 }
 
 TEST(AdaptivePurePursuit, FinalTurnDoesNotFlipBackToDriving)

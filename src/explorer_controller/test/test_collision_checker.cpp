@@ -114,6 +114,33 @@ TEST(CollisionChecker, MapObstaclesInTheMapFrame)
   EXPECT_NEAR(r.arc.back().y, -0.8, 1e-12);
 }
 
+TEST(ClosingClearance, AWallAlongsideKeepsItsClearanceAJambAheadIsClosedInOn)
+{
+  using explorer_controller::closingClearance;
+  // A wall parallel to a straight arc, 10 cm from the robot's edge, and one behind the axle nearer.
+  std::vector<Point2> pts;
+  for (int i = -100; i <= 200; ++i)
+    pts.push_back(Point2{0.01 * i, kR + 0.1});
+  pts.push_back(Point2{-0.25, -0.2});  // behind: 0.143 m from the edge now, and farther ahead
+  auto c = closingClearance(0.0, 0.45, 0.025, kR, 0.25, pts);
+  EXPECT_NEAR(c.now, 0.1, 1e-9);
+  EXPECT_NEAR(c.ahead, 0.1, 1e-9);
+  // A jamb 0.4 m ahead, 10 cm beside the arc: 0.31 m from the edge now, 0.1 m when passed.
+  c = closingClearance(0.0, 0.45, 0.025, kR, 0.25, {Point2{0.4, kR + 0.1}});
+  EXPECT_NEAR(c.now, std::hypot(0.4, kR + 0.1) - kR, 1e-9);
+  EXPECT_NEAR(c.ahead, 0.1, 1e-9);
+  // The arc turning away from it leaves more room; beyond the reach it does not count at all.
+  const auto away = closingClearance(-1.0, 0.45, 0.025, kR, 0.25, {Point2{0.4, kR + 0.1}});
+  EXPECT_GT(away.ahead, 0.15);
+  // A wall across the arc, 0.3 m ahead: never passed (the braking speed is for it).
+  EXPECT_TRUE(std::isinf(closingClearance(0.0, 0.3 - kR, 0.025, kR, 0.25, wallAt(0.3, -0.5, 0.5)).ahead));
+  EXPECT_TRUE(std::isinf(closingClearance(0.0, 0.45, 0.025, kR, 0.25, {Point2{0.4, 1.0}}).ahead));
+  // Nothing (or only non-finite points): infinite both.
+  c = closingClearance(0.0, 0.45, 0.025, kR, 0.25, {Point2{NAN, 0.0}});
+  EXPECT_TRUE(std::isinf(c.now));
+  EXPECT_TRUE(std::isinf(c.ahead));
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

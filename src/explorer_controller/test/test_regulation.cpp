@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "explorer_controller/regulation.h"
 
@@ -51,10 +52,20 @@ TEST(Regulation, HeadingAndProximityScales)
   EXPECT_NEAR(headingSpeedScale(0.6, 1.2), 0.5, 1e-12);
   EXPECT_NEAR(headingSpeedScale(-0.6, 1.2), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(headingSpeedScale(2.0, 1.2), 0.0);
-  EXPECT_DOUBLE_EQ(proximitySpeedScale(1.0, 0.25), 1.0);
-  EXPECT_NEAR(proximitySpeedScale(0.1, 0.25), 0.4, 1e-12);
-  EXPECT_DOUBLE_EQ(proximitySpeedScale(-0.1, 0.25), 0.0);
-  EXPECT_DOUBLE_EQ(proximitySpeedScale(0.0, 0.0), 1.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  // The arc closes in on an obstacle by >= approach: clearance ahead / slowdown clearance.
+  EXPECT_NEAR(proximitySpeedScale(0.3, 0.1, 0.25, 0.02), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(0.3, -0.1, 0.25, 0.02), 0.0);
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(1.2, 1.0, 0.25, 0.02), 1.0);  // closing in, but far
+  EXPECT_NEAR(proximitySpeedScale(inf, 0.1, 0.25, 0.02), 0.4, 1e-12);  // only reached by the sweep
+  // A wall the robot drives along (ahead == now) or leaves behind (ahead > now): no slowdown.
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(0.03, 0.03, 0.25, 0.02), 1.0);
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(0.03, 0.2, 0.25, 0.02), 1.0);
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(inf, inf, 0.25, 0.02), 1.0);
+  // Closing in by half the approach: half-way between 1 and the full slowdown (noise does not jump).
+  EXPECT_NEAR(proximitySpeedScale(0.11, 0.1, 0.25, 0.02), 1.0 - 0.5 * 0.6, 1e-12);
+  EXPECT_NEAR(proximitySpeedScale(0.11, 0.1, 0.25, 0.0), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(proximitySpeedScale(0.3, 0.1, 0.0, 0.02), 1.0);  // slowdown off
 }
 
 TEST(Regulation, BrakingAndApproach)

@@ -73,6 +73,27 @@ private:
   cv::Mat distance_;  // CV_32F [m], row r = grid row r
 };
 
+/// Clearances [m] of the robot's edge to scan points, for the proximity slowdown (see closingClearance).
+struct ClosingClearance
+{
+  /// Now, to the nearest point ahead of the axle (x >= 0 in the robot frame): a wall beside the
+  /// robot counts, one behind it does not (infinity when none).
+  double now{std::numeric_limits<double>::infinity()};
+  /// The least over the arc's sampled poses after the start, each counting the points within
+  /// `reach` of the robot's edge that it has passed (not ahead of it): infinity when none.
+  double ahead{std::numeric_limits<double>::infinity()};
+};
+
+/**
+ * How close the robot (disc of robot_radius) comes to the scan points (robot frame) that it passes
+ * while it drives the arc of curvature kappa for `length`, sampled every `step`, against how close
+ * it is now. A wall the robot drives along keeps ahead == now; a jamb the arc passes near makes
+ * ahead < now. An obstacle straight ahead on the arc is never passed before the contact, so the
+ * braking speed, not this, slows the robot for it (check up to the contact only).
+ */
+ClosingClearance closingClearance(double kappa, double length, double step, double robot_radius, double reach,
+                                  const std::vector<Point2>& points);
+
 /// Pose [robot frame] after driving arc length s along curvature kappa from the origin heading +x.
 inline explorer_core::Pose2D arcPose(double kappa, double s)
 {

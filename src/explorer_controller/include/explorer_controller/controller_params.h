@@ -36,7 +36,10 @@ struct ControllerParams
   // Speed regulation.
   double regulated_min_radius{0.9};    ///< below this arc radius speed scales with radius / this
   double heading_slowdown_angle{1.2};  ///< speed scale 1 - |heading error| / this (the paper's adaptive PP)
-  double obstacle_slowdown_clearance{0.25};  ///< below this clearance speed scales with clearance / this
+  /// [m] where the arc ahead brings the robot's edge closer to a scan point than it is now, and
+  /// closer than this, speed scales with that clearance / this (a wall beside does not slow it)
+  double obstacle_slowdown_clearance{0.25};
+  double obstacle_slowdown_approach{0.02};  ///< [m] ... fully once the arc closes in by this much (lidar noise)
   double min_regulated_velocity{0.05};       ///< floor of the regulated cruise speed
   double approach_distance{0.4};             ///< slow down over this last stretch of the path
   double min_approach_velocity{0.05};
@@ -108,6 +111,7 @@ struct ControllerParams
     non_negative("regulated_min_radius", regulated_min_radius);
     positive("heading_slowdown_angle", heading_slowdown_angle);
     non_negative("obstacle_slowdown_clearance", obstacle_slowdown_clearance);
+    non_negative("obstacle_slowdown_approach", obstacle_slowdown_approach);
     positive("min_regulated_velocity", min_regulated_velocity);
     check(min_regulated_velocity <= desired_linear_velocity,
           "min_regulated_velocity " + std::to_string(min_regulated_velocity) + " exceeds desired_linear_velocity " +
@@ -174,6 +178,7 @@ void forEachParam(ControllerParams& p, F&& f)
   f("regulated_min_radius", p.regulated_min_radius);
   f("heading_slowdown_angle", p.heading_slowdown_angle);
   f("obstacle_slowdown_clearance", p.obstacle_slowdown_clearance);
+  f("obstacle_slowdown_approach", p.obstacle_slowdown_approach);
   f("min_regulated_velocity", p.min_regulated_velocity);
   f("approach_distance", p.approach_distance);
   f("min_approach_velocity", p.min_approach_velocity);

@@ -41,12 +41,21 @@ inline double headingSpeedScale(double heading_error, double slowdown_angle)
   return clampTo(1.0 - std::fabs(heading_error) / slowdown_angle, 0.0, 1.0);
 }
 
-/// Speed scale in [0, 1] for the clearance [m] between the robot's edge and the nearest obstacle.
-inline double proximitySpeedScale(double clearance, double slowdown_clearance)
+/**
+ * Speed scale in [0, 1] for the obstacles the arc ahead closes in on: clearance_ahead /
+ * slowdown_clearance once the arc brings the robot's edge `approach` [m] or more closer to an
+ * obstacle than it is now (clearance_now - clearance_ahead >= approach), 1 while it brings it no
+ * closer (a wall the robot drives along, an obstacle it leaves behind), blended linearly in
+ * between so the speed does not jump. Clearances [m] from the robot's edge (closingClearance).
+ */
+inline double proximitySpeedScale(double clearance_now, double clearance_ahead, double slowdown_clearance,
+                                  double approach)
 {
-  if (slowdown_clearance <= 0.0)
+  const double closing = clearance_now - clearance_ahead;
+  if (slowdown_clearance <= 0.0 || !(closing > 0.0))
     return 1.0;
-  return clampTo(clearance / slowdown_clearance, 0.0, 1.0);
+  const double weight = approach > 0.0 ? clampTo(closing / approach, 0.0, 1.0) : 1.0;
+  return 1.0 - weight * (1.0 - clampTo(clearance_ahead / slowdown_clearance, 0.0, 1.0));
 }
 
 /// Highest speed [m/s] from which the robot stops within `distance` [m] at deceleration `decel` [m/s^2].

@@ -128,10 +128,9 @@ ClosingClearance closingClearance(double kappa, double length, double step, doub
   for (const Point2& p : points)
   {
     const double d2 = p.x * p.x + p.y * p.y;
-    if (!std::isfinite(d2))
-      continue;
-    if (p.x >= 0.0)
-      now2 = std::min(now2, d2);
+    if (!std::isfinite(d2) || p.x < 0.0)
+      continue;  // a point behind the axle is left behind, not passed (the swept check still sees it)
+    now2 = std::min(now2, d2);
     if (d2 <= within * within)
       near.push_back(p);
   }

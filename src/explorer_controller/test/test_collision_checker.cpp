@@ -132,6 +132,8 @@ TEST(ClosingClearance, AWallAlongsideKeepsItsClearanceAJambAheadIsClosedInOn)
   // The arc turning away from it leaves more room; beyond the reach it does not count at all.
   const auto away = closingClearance(-1.0, 0.45, 0.025, kR, 0.25, {Point2{0.4, kR + 0.1}});
   EXPECT_GT(away.ahead, 0.15);
+  // A jamb just passed, beside and behind the axle: it is left behind, it does not slow the robot.
+  EXPECT_TRUE(std::isinf(closingClearance(0.0, 0.45, 0.025, kR, 0.25, {Point2{-0.05, kR + 0.03}}).ahead));
   // A wall across the arc, 0.3 m ahead: never passed (the braking speed is for it).
   EXPECT_TRUE(std::isinf(closingClearance(0.0, 0.3 - kR, 0.025, kR, 0.25, wallAt(0.3, -0.5, 0.5)).ahead));
   EXPECT_TRUE(std::isinf(closingClearance(0.0, 0.45, 0.025, kR, 0.25, {Point2{0.4, 1.0}}).ahead));

@@ -79,8 +79,9 @@ struct ClosingClearance
   /// Now, to the nearest point ahead of the axle (x >= 0 in the robot frame): a wall beside the
   /// robot counts, one behind it does not (infinity when none).
   double now{std::numeric_limits<double>::infinity()};
-  /// The least over the arc's sampled poses after the start, each counting the points within
-  /// `reach` of the robot's edge that it has passed (not ahead of it): infinity when none.
+  /// The least over the arc's sampled poses after the start, each counting the points ahead of the
+  /// axle now and within `reach` of the robot's edge that it has passed (they are no longer ahead
+  /// of it): infinity when none.
   double ahead{std::numeric_limits<double>::infinity()};
 };
 

@@ -27,5 +27,7 @@ seed: 1                      # RNG seed (reproducible queries)
 guide_bias: 0.5              # grid A* guide: first samples along it (doors, mazes), then half the samples near it
 start_headings: 8            # tree roots at 8 headings on the start (the robot turns in place first)
 shortcut_attempts: 150       # random Dubins shortcuts after vertex reduction
+preferred_clearance: 0.2     # [m] beyond robot_radius + safety_margin: post-processing pays for clearance below it ...
+clearance_weight: 5.0        # [1/m] ... this much length per metre driven per metre lacking (a shortcut along a wall must save more than it costs)
 path_spacing: 0.05           # [m] spacing of the published poses
 controller_patience: 10.0    # [s] the controller may stand still on stale sensors this long before the goal is aborted

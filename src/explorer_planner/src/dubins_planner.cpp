@@ -542,6 +542,11 @@ struct PostProcessor
   DubinsTool& tool;
   const ValidityRule& rule;
   double step;
+  /// Clearance [m] below which an edge pays `weight` [1/m] per metre of clearance missing per metre
+  /// driven (PlannerParams::preferred_clearance); weight 0: cost = length.
+  double preferred{0.0};
+  double weight{0.0};
+  double cost_step{0.1};  ///< [m] sampling of that integral
 
   std::vector<double> lengths(const std::vector<Pose2D>& w)
   {
@@ -551,16 +556,54 @@ struct PostProcessor
     return l;
   }
 
+  /// Length [m] of the Dubins edge a -> b plus weight * the integral of the clearance it lacks.
+  double cost(const Pose2D& a, const Pose2D& b)
+  {
+    toState(a, tool.a);
+    toState(b, tool.b);
+    const double length = tool.space->distance(tool.a, tool.b);
+    if (!(weight > 0.0) || !(length > 1e-9) || !std::isfinite(length))
+      return length;
+    const auto& map = rule.map();
+    const auto& g = map.geometry();
+    const int n = segmentSteps(length, cost_step);
+    ob::DubinsStateSpace::DubinsPath path;
+    bool first = true;
+    double lack = 0.0;
+    for (int i = 0; i < n; ++i)  // the middles of n equal steps
+    {
+      tool.space->interpolate(tool.a, tool.b, (i + 0.5) / n, first, path, tool.c);
+      const auto* p = tool.c->as<Se2>();
+      if (!g.containsWorld(p->getX(), p->getY()))
+        continue;  // such an edge is invalid anyway
+      const Cell cell = g.worldToCell(p->getX(), p->getY());
+      lack += std::max(0.0, preferred - static_cast<double>(map.clearance(cell.x, cell.y)));
+    }
+    return length + weight * lack * length / n;
+  }
+
+  std::vector<double> costs(const std::vector<Pose2D>& w)
+  {
+    std::vector<double> c;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i)
+      c.push_back(cost(w[i], w[i + 1]));
+    return c;
+  }
+
   /// Greedy vertex reduction: from each kept vertex jump to the farthest one whose direct Dubins
-  /// edge is valid and no longer than the detour it replaces.
+  /// edge is valid, no longer than the detour it replaces and of no higher cost.
   void reduceVertices(std::vector<Pose2D>& w)
   {
     if (w.size() < 3)
       return;
     const std::vector<double> l = lengths(w);
-    std::vector<double> cum(w.size(), 0.0);
+    const std::vector<double> ec = costs(w);
+    std::vector<double> cum(w.size(), 0.0), cum_cost(w.size(), 0.0);
     for (std::size_t i = 1; i < w.size(); ++i)
+    {
       cum[i] = cum[i - 1] + l[i - 1];
+      cum_cost[i] = cum_cost[i - 1] + ec[i - 1];
+    }
     std::vector<Pose2D> out{w.front()};
     std::size_t i = 0;
     while (i + 1 < w.size())
@@ -569,7 +612,8 @@ struct PostProcessor
       for (std::size_t j = w.size() - 1; j > i + 1; --j)
       {
         const double direct = tool.distance(w[i], w[j]);
-        if (direct <= cum[j] - cum[i] + 1e-9 && edgeValid(tool, w[i], w[j], rule, step))
+        if (direct <= cum[j] - cum[i] + 1e-9 && edgeValid(tool, w[i], w[j], rule, step) &&
+            cost(w[i], w[j]) <= cum_cost[j] - cum_cost[i] + 1e-9)
         {
           next = j;
           break;
@@ -582,10 +626,12 @@ struct PostProcessor
   }
 
   /// Random shortcuts between two points anywhere on the path (states taken on the curves, with
-  /// their tangent headings), accepted when all three new edges are valid and the path gets shorter.
+  /// their tangent headings), accepted when all three new edges are valid and the path's cost
+  /// (length, plus the clearance it lacks when weight > 0) gets lower.
   void shortcut(std::vector<Pose2D>& w, int attempts, std::mt19937& rng,
                 const std::chrono::steady_clock::time_point& deadline)
   {
+    std::vector<double> ec = costs(w);
     for (int a = 0; a < attempts && w.size() >= 2; ++a)
     {
       if (std::chrono::steady_clock::now() >= deadline)
@@ -623,11 +669,21 @@ struct PostProcessor
       if (!edgeValid(tool, A, B, rule, step) || !edgeValid(tool, w[k], A, rule, step) ||
           !edgeValid(tool, B, w[m + 1], rule, step))
         continue;
+      double cost_before = 0.0;
+      for (std::size_t e = k; e <= m; ++e)
+        cost_before += ec[e];
+      const double c1 = cost(w[k], A), c2 = cost(A, B), c3 = cost(B, w[m + 1]);
+      if (c1 + c2 + c3 >= cost_before - 1e-4)
+        continue;
       std::vector<Pose2D> out(w.begin(), w.begin() + static_cast<long>(k) + 1);
       out.push_back(A);
       out.push_back(B);
       out.insert(out.end(), w.begin() + static_cast<long>(m) + 1, w.end());
       w.swap(out);
+      std::vector<double> out_cost(ec.begin(), ec.begin() + static_cast<long>(k));
+      out_cost.insert(out_cost.end(), {c1, c2, c3});
+      out_cost.insert(out_cost.end(), ec.begin() + static_cast<long>(m) + 1, ec.end());
+      ec.swap(out_cost);
     }
   }
 };
@@ -928,6 +984,12 @@ PlanResult DubinsPlanner::planWith(const PlanRequest& req, const PlannerParams& 
   result.stats.lower_bound = req.use_goal_heading ? tool.distance(start, goal)
                                                   : dubinsDistanceToPoint(start, goal.x, goal.y, P.turning_radius);
   PostProcessor post{tool, rule, step};
+  if (P.preferred_clearance > 0.0 && P.clearance_weight > 0.0)
+  {
+    post.preferred = P.clearance() + P.preferred_clearance;
+    post.weight = P.clearance_weight;
+    post.cost_step = std::max(step, g.resolution);
+  }
   const int query_seed = req.seed >= 0 ? req.seed : P.seed;
   std::mt19937 shortcut_rng(static_cast<std::uint32_t>(query_seed) * 2654435761u + 17u);
 

@@ -106,6 +106,10 @@ bool PlannerParams::validate(std::string* why) const
     return refuse(why, "seed", seed, "must be >= 0");
   if (shortcut_attempts < 0)
     return refuse(why, "shortcut_attempts", shortcut_attempts, "must be >= 0");
+  if (!nonNegative(preferred_clearance))
+    return refuse(why, "preferred_clearance", preferred_clearance, "must be >= 0");
+  if (!nonNegative(clearance_weight))
+    return refuse(why, "clearance_weight", clearance_weight, "must be >= 0");
   if (start_headings < 1 || start_headings > 64)
     return refuse(why, "start_headings", start_headings, "must be in [1, 64]");
   if (!(guide_bias >= 0.0 && guide_bias < 1.0))

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -440,6 +441,48 @@ TEST(DubinsPlanner, GuideChainThroughAWindingCorridor)
   }
   std::printf("winding corridor, uniform sampling, 100 iterations: %d of %d\n", uniform, runs);
   EXPECT_LE(uniform, 2);
+}
+
+TEST(DubinsPlanner, PostProcessingKeepsOffTheWallOfAWideCorridor)
+{
+  // A corridor 10 m long and 1.4 m wide; start and goal 0.3 m from its lower wall. The shortest path
+  // runs along that wall at the bare margin; the guide and the tree run down the middle.
+  OccupancyGrid grid = emptyGrid(11, 2.0, 0.05, explorer_core::kOccupied);
+  fillRect(grid, 0.3, 0.3, 10.7, 1.7, explorer_core::kFree);
+  PlanRequest req;
+  req.start = {0.8, 0.6, 0.0};
+  req.goal = {10.0, 0.6, 0.0};
+  req.use_goal_heading = false;
+  // Median distance [m] from the wall of the poses of the corridor's middle 5 m, and the length.
+  const auto run = [&](double weight, int seed, double& length) {
+    PlannerParams p;
+    p.seed = seed;
+    p.clearance_weight = weight;
+    DubinsPlanner planner(p);
+    planner.setMap(grid);
+    const PlanResult r = planner.plan(req);
+    EXPECT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+    expectDrivable(planner, r, seed);
+    std::vector<double> d;
+    for (const auto& q : r.path)
+      if (q.x > 3.0 && q.x < 8.0)
+        d.push_back(std::min(q.y - 0.3, 1.7 - q.y));
+    length = r.stats.final_length;
+    if (d.empty())
+      return 0.0;
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    return d[d.size() / 2];
+  };
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    double kept_length = 0.0, shortest_length = 0.0;
+    const double kept = run(PlannerParams{}.clearance_weight, seed, kept_length);
+    const double shortest = run(0.0, seed, shortest_length);
+    // Measured: 0.46-0.50 m from the wall for 0.3-0.4 % more length; 0.30 m without the price.
+    EXPECT_GE(kept, 0.4) << "seed " << seed;
+    EXPECT_LE(shortest, 0.35) << "seed " << seed << ": the shortest path no longer runs along the wall";
+    EXPECT_LE(kept_length, 1.02 * shortest_length) << "seed " << seed;
+  }
 }
 
 TEST(DubinsPlanner, FirstBlockedIndex)

@@ -70,6 +70,12 @@ struct PlannerParams
 
   // Post-processing.
   int shortcut_attempts{150};      ///< random Dubins shortcut attempts after vertex reduction
+  /// Vertex reduction and shortcuts minimise length + clearance_weight * the integral over the path
+  /// of (robot_radius + safety_margin + preferred_clearance - clearance), where positive [m]: a
+  /// shortcut that would cut a corner or run along a wall closer than this to it must save more
+  /// length than the clearance it gives up. 0 (either): the shortest path, whatever its clearance.
+  double preferred_clearance{0.2};
+  double clearance_weight{5.0};    ///< [1/m] see preferred_clearance
   /// A differential drive turns in place: the tree is rooted at this many evenly spaced headings at
   /// the start position (the robot's own first), so a goal behind the robot in a corridor too
   /// narrow for a forward U-turn is still reached; the controller turns to the path's first
@@ -123,6 +129,8 @@ void readParams(PlannerParams& p, Get&& get)
   get("early_stop_ratio", p.early_stop_ratio);
   get("seed", p.seed);
   get("shortcut_attempts", p.shortcut_attempts);
+  get("preferred_clearance", p.preferred_clearance);
+  get("clearance_weight", p.clearance_weight);
   get("start_headings", p.start_headings);
   get("guide_bias", p.guide_bias);
   get("path_spacing", p.path_spacing);

@@ -14,8 +14,9 @@ progress_search_distance: 1.0     # [m] projection window ahead of the progress
 # Speed regulation (Nav2 Regulated Pure Pursuit + the paper's heading-error adaptation)
 regulated_min_radius: 0.9         # [m] slower on arcs tighter than this
 heading_slowdown_angle: 1.2       # [rad] speed x (1 - |heading error| / this)
-obstacle_slowdown_clearance: 0.25 # [m] slower where the arc ahead passes a scan point closer than this to
-                                  # the robot edge, and closer than it is now (a wall alongside: no slowdown)
+obstacle_slowdown_clearance: 0.10 # [m] slower where the arc ahead passes a scan point closer than this to
+                                  # the robot edge, and closer than it is now (a wall alongside: no slowdown);
+                                  # the planner's safety_margin: a path followed as planned is not slowed
 obstacle_slowdown_approach: 0.02  # [m] ... fully once the arc closes in by this much (lidar noise)
 min_regulated_velocity: 0.05      # [m/s]
 approach_distance: 0.4            # [m] slow down over the last stretch

@@ -322,18 +322,19 @@ TEST(AdaptivePurePursuit, AWallAlongsideDoesNotSlowItButAnObstacleTheArcClosesIn
     EXPECT_EQ(out.state, ControllerState::TRACKING);
     return out;
   };
-  // A parallel wall 10 cm from the robot's edge (a corridor driven at the planner's margin).
+  // A parallel wall 4 cm from the robot's edge (a passage driven at the planner's narrow margin).
   std::vector<Point2> wall;
   for (int i = -50; i < 150; ++i)
-    wall.push_back(Point2{0.02 * i, p.robot_radius + 0.1});
+    wall.push_back(Point2{0.02 * i, p.robot_radius + 0.04});
   ControlOutput out = settle(wall);
-  EXPECT_NEAR(out.clearance, 0.1, 1e-9);
+  EXPECT_NEAR(out.clearance, 0.04, 1e-9);
   EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
-  // A jamb 0.4 m ahead that the robot will pass 10 cm from: slower, by that clearance.
-  out = settle({Point2{0.4, p.robot_radius + 0.1}});
-  EXPECT_NEAR(out.linear, p.desired_linear_velocity * 0.1 / p.obstacle_slowdown_clearance, 1e-9);
+  // A jamb 0.4 m ahead that the robot will pass at half the slowdown clearance: half the speed.
+  const double pass = 0.5 * p.obstacle_slowdown_clearance;
+  out = settle({Point2{0.4, p.robot_radius + pass}});
+  EXPECT_NEAR(out.linear, 0.5 * p.desired_linear_velocity, 1e-9);
   // The same jamb behind the robot: no slowdown.
-  out = settle({Point2{-0.4, p.robot_radius + 0.1}});
+  out = settle({Point2{-0.4, p.robot_radius + pass}});
   EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
 }
 

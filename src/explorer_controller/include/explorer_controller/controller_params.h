@@ -37,8 +37,9 @@ struct ControllerParams
   double regulated_min_radius{0.9};    ///< below this arc radius speed scales with radius / this
   double heading_slowdown_angle{1.2};  ///< speed scale 1 - |heading error| / this (the paper's adaptive PP)
   /// [m] where the arc ahead brings the robot's edge closer to a scan point than it is now, and
-  /// closer than this, speed scales with that clearance / this (a wall beside does not slow it)
-  double obstacle_slowdown_clearance{0.25};
+  /// closer than this, speed scales with that clearance / this (a wall beside does not slow it).
+  /// The planner's safety_margin: a path followed as planned is not slowed down by it.
+  double obstacle_slowdown_clearance{0.10};
   double obstacle_slowdown_approach{0.02};  ///< [m] ... fully once the arc closes in by this much (lidar noise)
   double min_regulated_velocity{0.05};       ///< floor of the regulated cruise speed
   double approach_distance{0.4};             ///< slow down over this last stretch of the path

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """How close the robot drove to the walls, from `scripts/bench explore` output folders.
 
 usage: scripts/path_clearance.py [--maps DIR] [--radius R] OUT_DIR [OUT_DIR ...]

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <vector>
 
 #include "scenarios.h"
@@ -34,16 +35,16 @@ struct Case
   Pose2D start;
 };
 
-std::vector<Case> trackingCases()
+/// The S-curve and five Dubins paths per turning radius [m].
+std::vector<Case> trackingCases(std::initializer_list<double> radii = {0.4, 0.8})
 {
   std::vector<Case> cases;
   cases.push_back({"s-curve", sc::sCurvePath(6.0, 0.5, 4.0), Pose2D{0, 0, std::atan(0.5 * 2.0 * M_PI / 4.0)}});
   const Pose2D starts[] = {{0, 0, 0}, {0, 0, 0}, {0, 0, M_PI / 2}, {1, 1, M_PI}, {0, 0, 0}};
   const Pose2D goals[] = {{3, 1, 0}, {2, -2, -M_PI / 2}, {3, 0, -M_PI / 2}, {-2, 2, M_PI / 2}, {0.5, 1.5, M_PI}};
-  for (double radius : {0.4, 0.8})
+  for (double radius : radii)
     for (int i = 0; i < 5; ++i)
-      cases.push_back({radius < 0.5 ? "dubins r0.4" : "dubins r0.8", sc::dubinsPath(starts[i], goals[i], radius),
-                       starts[i]});
+      cases.push_back({"dubins", sc::dubinsPath(starts[i], goals[i], radius), starts[i]});
   return cases;
 }
 
@@ -51,6 +52,8 @@ struct Summary
 {
   double rms_cm, max_cm, sign_changes, time_s;
   int reached, runs;
+  double worst_cm;  ///< the largest xtrack max over the paths
+  double total_s;   ///< time summed over the paths
 };
 
 Summary runAll(const ControllerParams& p, const std::vector<Case>& cases, bool kobuki = true)
@@ -71,7 +74,11 @@ Summary runAll(const ControllerParams& p, const std::vector<Case>& cases, bool k
     t.push_back(r.time);
     reached += r.final_state == explorer_controller::ControllerState::REACHED;
   }
-  return Summary{median(rms), median(mx), median(sign), median(t), reached, static_cast<int>(cases.size())};
+  double total = 0.0;
+  for (double x : t)
+    total += x;
+  return Summary{median(rms), median(mx), median(sign), median(t), reached, static_cast<int>(cases.size()),
+                 mx.empty() ? NAN : *std::max_element(mx.begin(), mx.end()), total};
 }
 
 // Median compute time [us] of one control cycle over a run along a path between two walls at
@@ -213,6 +220,23 @@ int main(int argc, char** argv)
     std::printf("| %.2f | %.2f | %.2f | %.0f | %.1f | %d/%d | %.2f | %.0f |\n", L, s.rms_cm, s.max_cm, s.sign_changes,
                 s.time_s, s.reached, s.runs, i.rms_cm, i.sign_changes);
   }
+
+  // On the planner's own turning radius (0.2 m) as well: the tightest arcs the robot is given.
+  const auto tight = trackingCases({0.2, 0.4});
+  std::printf("\n## Curvature regulation (regulated_min_radius), shipped lookahead; Kobuki-like response;\n"
+              "S-curve + 10 Dubins paths of radius 0.2 and 0.4 m\n\n");
+  std::printf("| cruise [m/s] | regulated_min_radius [m] | xtrack RMS [cm] | xtrack max: median [cm] | worst path "
+              "[cm] | turn sign changes | total time [s] | reached |\n|---|---|---|---|---|---|---|---|\n");
+  for (double v : {0.3, 0.5})
+    for (double r : {0.9, 0.6, 0.4, 0.3, 0.0})
+    {
+      ControllerParams p = defaults;
+      p.desired_linear_velocity = v;
+      p.regulated_min_radius = r;
+      const Summary s = runAll(p, tight, true);
+      std::printf("| %.1f | %.1f | %.2f | %.2f | %.2f | %.0f | %.1f | %d/%d |\n", v, r, s.rms_cm, s.max_cm,
+                  s.worst_cm, s.sign_changes, s.total_s, s.reached, s.runs);
+    }
 
   const Summary d = runAll(defaults, cases, true);
   const Summary di = runAll(defaults, cases, false);

@@ -32,6 +32,32 @@ const char* toString(ControllerState s)
   return "?";
 }
 
+const char* toString(SpeedLimit s)
+{
+  switch (s)
+  {
+    case SpeedLimit::kNone:
+      return "none";
+    case SpeedLimit::kCruise:
+      return "cruise";
+    case SpeedLimit::kCurvature:
+      return "curvature";
+    case SpeedLimit::kProximity:
+      return "proximity";
+    case SpeedLimit::kHeading:
+      return "heading";
+    case SpeedLimit::kApproach:
+      return "approach";
+    case SpeedLimit::kBraking:
+      return "braking";
+    case SpeedLimit::kTurnRate:
+      return "turn_rate";
+    case SpeedLimit::kAcceleration:
+      return "acceleration";
+  }
+  return "?";
+}
+
 AdaptivePurePursuit::AdaptivePurePursuit(const ControllerParams& params) : params_(params)
 {
   const std::string why = params_.validate();
@@ -274,17 +300,38 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   const ClosingClearance closing =
       closingClearance(kappa, arc.collision ? arc.contact_distance : check_length, p.collision_step, p.robot_radius,
                        p.obstacle_slowdown_clearance, scan_points);
-  const double scale = std::min({curvatureSpeedScale(kappa, p.regulated_min_radius),
-                                 proximitySpeedScale(closing.now, closing.ahead, p.obstacle_slowdown_clearance,
-                                                     p.obstacle_slowdown_approach),
-                                 headingSpeedScale(heading_error, p.heading_slowdown_angle)});
+  // The binding limit is kept for the status (why the robot is slow, not only that it is).
+  SpeedLimit limit = SpeedLimit::kCruise;
+  double scale = 1.0;
+  const auto bound = [&](double s, SpeedLimit why) {
+    if (s < scale)
+    {
+      scale = s;
+      limit = why;
+    }
+  };
+  bound(curvatureSpeedScale(kappa, p.regulated_min_radius), SpeedLimit::kCurvature);
+  bound(proximitySpeedScale(closing.now, closing.ahead, p.obstacle_slowdown_clearance, p.obstacle_slowdown_approach),
+        SpeedLimit::kProximity);
+  bound(headingSpeedScale(heading_error, p.heading_slowdown_angle), SpeedLimit::kHeading);
   double v = std::max(cruise * scale, std::min(p.min_regulated_velocity, cruise));
-  v = std::min(v, approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, cruise,
-                                     p.min_approach_velocity, p.max_linear_acceleration));
-  if (arc.collision)
-    v = std::min(v, brakingSpeed(free_distance, p.max_linear_acceleration));
+  const double approach = approachSpeedLimit(std::max(remaining, 0.0), p.approach_distance, cruise,
+                                             p.min_approach_velocity, p.max_linear_acceleration);
+  if (approach < v)
+  {
+    v = approach;
+    limit = SpeedLimit::kApproach;
+  }
+  if (arc.collision && brakingSpeed(free_distance, p.max_linear_acceleration) < v)
+  {
+    v = brakingSpeed(free_distance, p.max_linear_acceleration);
+    limit = SpeedLimit::kBraking;
+  }
   v = std::min(v, p.max_linear_velocity);
+  const double wanted = v;
   v = std::max(0.0, rateLimit(v, last_v_, p.max_linear_acceleration, dt));
+  if (v < wanted)
+    limit = SpeedLimit::kAcceleration;
 
   // Angular velocity on the arc; the turn-rate limits lower the speed rather than leave the arc.
   double w = v * kappa;
@@ -292,14 +339,19 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   {
     w = std::copysign(p.max_angular_velocity, w);
     v = p.max_angular_velocity / std::fabs(kappa);
+    limit = SpeedLimit::kTurnRate;
   }
   const double w_limited = rateLimit(w, last_w_, p.max_angular_acceleration, dt);
   if (w_limited != w)
   {
-    if (w_limited * kappa > 0.0)
-      v = std::min(v, w_limited / kappa);
+    if (w_limited * kappa > 0.0 && w_limited / kappa < v)
+    {
+      v = w_limited / kappa;
+      limit = SpeedLimit::kTurnRate;
+    }
     w = w_limited;
   }
+  out.speed_limit = limit;
   last_v_ = v;
   last_w_ = w;
   out.linear = v;

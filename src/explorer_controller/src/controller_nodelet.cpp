@@ -401,6 +401,8 @@ private:
     status.distance_to_goal = out.distance_to_goal;
     status.linear_velocity = out.linear;
     status.angular_velocity = out.angular;
+    if (out.state == ControllerState::TRACKING)
+      status.speed_limit = toString(out.speed_limit);
     status.message = out.message;
     status_pub_.publish(status);
 

@@ -329,13 +329,52 @@ TEST(AdaptivePurePursuit, AWallAlongsideDoesNotSlowItButAnObstacleTheArcClosesIn
   ControlOutput out = settle(wall);
   EXPECT_NEAR(out.clearance, 0.04, 1e-9);
   EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kCruise);
   // A jamb 0.4 m ahead that the robot will pass at half the slowdown clearance: half the speed.
   const double pass = 0.5 * p.obstacle_slowdown_clearance;
   out = settle({Point2{0.4, p.robot_radius + pass}});
   EXPECT_NEAR(out.linear, 0.5 * p.desired_linear_velocity, 1e-9);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kProximity);
   // The same jamb behind the robot: no slowdown.
   out = settle({Point2{-0.4, p.robot_radius + pass}});
   EXPECT_NEAR(out.linear, p.desired_linear_velocity, 1e-9);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kCruise);
+}
+
+TEST(AdaptivePurePursuit, TheStatusNamesWhatSetTheSpeed)
+{
+  ControllerParams p;
+  // From rest: the acceleration limit; then cruise on a straight line.
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath(line(5.0), Pose2D{}, nullptr));
+  ControlOutput out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kAcceleration);
+  EXPECT_NEAR(out.linear, p.max_linear_acceleration * 0.05, 1e-9);
+  for (int k = 0; k < 40; ++k)
+    out = c.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kCruise);
+  EXPECT_STREQ(toString(out.speed_limit), "cruise");
+  // The last stretch before the goal.
+  for (int k = 0; k < 40; ++k)
+    out = c.compute(Pose2D{4.85, 0.0, 0.0}, {}, 0.05);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kApproach);
+  EXPECT_LT(out.linear, p.desired_linear_velocity);
+  // A circle tighter than regulated_min_radius, driven on it.
+  const double r = 0.5 * p.regulated_min_radius;
+  std::vector<Pose2D> circle;
+  for (double a = 0.0; a < 3.0; a += 0.02)
+    circle.push_back(Pose2D{r * std::sin(a), r * (1.0 - std::cos(a)), a});
+  AdaptivePurePursuit turn(p);
+  ASSERT_TRUE(turn.setPath(circle, Pose2D{}, nullptr));
+  for (int k = 0; k < 40; ++k)
+    out = turn.compute(Pose2D{}, {}, 0.05);
+  EXPECT_EQ(out.state, ControllerState::TRACKING);
+  EXPECT_EQ(out.speed_limit, SpeedLimit::kCurvature);
+  EXPECT_LT(out.linear, p.desired_linear_velocity);
+  // Not tracking: none.
+  AdaptivePurePursuit idle(p);
+  EXPECT_EQ(idle.compute(Pose2D{}, {}, 0.05).speed_limit, SpeedLimit::kNone);
 }
 
 TEST(AdaptivePurePursuit, FinalTurnDoesNotFlipBackToDriving)

@@ -17,4 +17,6 @@ float64 cross_track_error           # [m]
 float64 distance_to_goal            # [m] along the path
 float64 linear_velocity             # commanded [m/s]
 float64 angular_velocity            # commanded [rad/s]
+string speed_limit                  # TRACKING: what set linear_velocity: cruise | curvature | proximity |
+                                    # heading | approach | braking | turn_rate | acceleration; else empty
 string message

@@ -27,6 +27,22 @@ enum class ControllerState : uint8_t
 
 const char* toString(ControllerState s);
 
+/// What set the linear speed of a TRACKING cycle (the binding one of the regulation's limits).
+enum class SpeedLimit : uint8_t
+{
+  kNone,          ///< not tracking
+  kCruise,        ///< nothing: the cruise speed (or the recovery speed)
+  kCurvature,     ///< the arc is tighter than regulated_min_radius
+  kProximity,     ///< the arc closes in on an obstacle (obstacle_slowdown_clearance)
+  kHeading,       ///< heading error to the path (heading_slowdown_angle)
+  kApproach,      ///< the last stretch before the goal (approach_distance)
+  kBraking,       ///< an obstacle on the arc beyond the stop distance
+  kTurnRate,      ///< max_angular_velocity or max_angular_acceleration on the arc
+  kAcceleration,  ///< max_linear_acceleration from the last command
+};
+
+const char* toString(SpeedLimit s);
+
 /// One control cycle's command and diagnostics. Positions in the path frame.
 struct ControlOutput
 {
@@ -41,6 +57,7 @@ struct ControlOutput
   double clearance{0.0};         ///< robot edge to nearest obstacle [m]
   Point2 carrot;                 ///< lookahead point
   std::vector<explorer_core::Pose2D> predicted_arc;  ///< the checked arc (empty when not driving)
+  SpeedLimit speed_limit{SpeedLimit::kNone};  ///< what set `linear` while TRACKING
   std::string message;           ///< why, for BLOCKED / FAILED / REACHED
 };
 

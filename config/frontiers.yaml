@@ -25,8 +25,10 @@ viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the m
 sensor_range: 4.0            # [m]
 gain_rays: 90
 
-# Selection: nearest | farthest | combined (paper's comparison); combined cost =
-# w_dist * path [m] + w_orient * heading change [rad] - w_gain * gain [m^2] - w_size * length [m].
+# Selection: nearest | farthest | combined (paper's comparison) | tour; combined cost =
+# w_dist * path [m] + w_orient * heading change [rad] - w_gain * gain [m^2] - w_size * length [m];
+# tour cost = w_dist * (path + the shortest open tour from there through all other selectable
+# frontiers, on path distances) + w_orient * heading change: a tour's first stop.
 strategy: combined
 w_dist: 1.0
 w_orient: 0.5
@@ -35,6 +37,7 @@ w_size: 0.0
 min_distance: 1.0            # [m] frontiers at least this far (path) are preferred
 hysteresis_margin: 0.5       # keep the previous goal unless another is cheaper by this much
 hysteresis_radius: 0.5       # [m] frontiers within this of the previous goal count as the same
+tour_max_frontiers: 40       # tour: through this many, the nearest (one wavefront each); the rest rank after
 
 # Nodelet only.
 map_frame: map

@@ -26,6 +26,7 @@ add_library(${PROJECT_NAME}
   src/frontier_params.cpp
   src/frontier_pipeline.cpp
   src/frontier_selection.cpp
+  src/frontier_tour.cpp
   src/params_yaml.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${explorer_core_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
@@ -52,7 +53,7 @@ explorer_add_fuzzer(fuzz_frontiers fuzz/fuzz_frontiers.cpp ${PROJECT_NAME})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t detector incremental selection params)
+  foreach(t detector incremental selection params tour)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()

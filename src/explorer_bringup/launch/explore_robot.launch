@@ -4,7 +4,7 @@
      exploration completes, fails or reaches max_time; results_dir then holds the same files as in
      the simulator (collisions are not counted: no contact sensor is wired in).
        roslaunch explorer_bringup explore_robot.launch lidar:=<rplidar|hokuyo|lds> slam:=<false|true>
-         rviz:=<true|false> strategy:=<nearest|farthest|combined> results_dir:=<dir> max_time:=<s>
+         rviz:=<true|false> strategy:=<nearest|farthest|combined|tour> results_dir:=<dir> max_time:=<s>
          [lidar_port:=/dev/...] [lidar_frame:=laser] [kobuki_port:=/dev/kobuki]
      slam:=true: our mapper is not started; an external SLAM (gmapping, slam_toolbox, cartographer)
      must publish /map and the tf map -> odom (README "Real TurtleBot").
@@ -20,7 +20,7 @@
   <arg name="rviz" default="false"/>
   <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
-  <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
+  <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
   <arg name="max_time" default="1800" doc="[s] exploration time limit (0: none)"/>
   <arg name="seed" default="1"/>

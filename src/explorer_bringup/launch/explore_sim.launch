@@ -3,7 +3,7 @@
      fails or reaches max_time; results_dir then holds map.pgm/.yaml, coverage.csv, path.csv,
      summary.yaml, coverage.png and path.png.
        roslaunch explorer_bringup explore_sim.launch world:=<map yaml> x:=<m> y:=<m> yaw:=<rad>
-         rviz:=<true|false> speed:=<sim speed factor> strategy:=<nearest|farthest|combined>
+         rviz:=<true|false> speed:=<sim speed factor> strategy:=<nearest|farthest|combined|tour>
          results_dir:=<dir> max_time:=<sim s> -->
 <launch>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
@@ -17,7 +17,7 @@
   <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="speed" default="5.0" doc="sim seconds per wall second (0: as fast as possible)"/>
-  <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
+  <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
   <arg name="max_time" default="1800" doc="[sim s] exploration time limit (0: none)"/>
   <arg name="seed" default="1"/>

@@ -27,7 +27,7 @@
   <arg name="rviz" default="false"/>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
   <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
-  <arg name="strategy" default="combined" doc="frontier selection: nearest | farthest | combined"/>
+  <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results" doc="where ~save_map writes by default"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -62,7 +62,7 @@
         output="screen" required="true">
     <rosparam command="load" file="$(arg robot_profile)"/>
     <rosparam command="load" file="$(arg config_dir)/frontiers.yaml"/>
-    <param name="strategy" value="$(arg strategy)"/>
+    <param if="$(eval strategy != '')" name="strategy" value="$(arg strategy)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
   </node>

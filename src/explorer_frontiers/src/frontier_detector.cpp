@@ -692,7 +692,7 @@ void FrontierDetector::resetWavefront()
   reached_.size = 0;
 }
 
-void FrontierDetector::wavefront(const std::vector<std::size_t>& starts)
+void FrontierDetector::wavefront(const std::vector<std::size_t>& starts, std::size_t targets)
 {
   const std::ptrdiff_t rb = static_cast<std::ptrdiff_t>(row_bits_);
   const std::ptrdiff_t off[8] = {1, -1, rb, -rb, rb + 1, rb - 1, -rb + 1, -rb - 1};
@@ -713,6 +713,7 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts)
   const uint64_t* clear = clear_.data();
   const uint64_t* dilated = dilated_.data();
   uint32_t* dist = dist_.data();
+  const uint64_t* target = flood_.data();
   auto has = [](const uint64_t* m, std::size_t b) { return (m[b >> 6] >> (b & 63)) & 1u; };
   std::size_t pending = 0;
   for (const std::size_t start : starts)
@@ -735,6 +736,9 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts)
       const uint32_t u = b.data[k];
       if (dist[u] != d)
         continue;  // a shorter path reached it after it was queued
+      // Settled (popped at its final distance, once): the last target ends the search.
+      if (targets > 0 && has(target, u) && --targets == 0)
+        return;
       // Clear cells are entered from anywhere, dilated free cells only on the way out of a
       // dilated start.
       // Every queued cell is clear or dilated free (the start is one or the other), so "not clear"
@@ -933,6 +937,51 @@ void FrontierDetector::knownBox(Cell& lo, Cell& hi) const
       hi.y = y;
     }
   }
+}
+
+std::vector<double> FrontierDetector::viewpointDistances(const std::vector<Frontier>& frontiers,
+                                                         const std::vector<int>& nodes)
+{
+  const std::size_t m = nodes.size();
+  std::vector<double> out(m * m, std::numeric_limits<double>::infinity());
+  if (!reach_valid_ || !grid_)
+    return out;
+  std::vector<std::size_t> cells(m);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    const Cell& c = frontiers[nodes[a]].viewpoint_cell;
+    cells[a] = bit(c.x, c.y);
+    out[a * m + a] = 0.0;
+  }
+  const double scale = geometry_.resolution / kStraight;
+  std::vector<std::size_t> start(1);
+  for (std::size_t a = 0; a + 1 < m; ++a)
+  {
+    // Distances are symmetric: node a's wavefront looks for the nodes after it only, marked in
+    // flood_ (all 0 between calls) and counted once per cell.
+    std::size_t targets = 0;
+    for (std::size_t b = a + 1; b < m; ++b)
+      if (!test(flood_, cells[b]))
+      {
+        flood_[cells[b] >> 6] |= 1ull << (cells[b] & 63);
+        ++targets;
+      }
+    resetWavefront();
+    start[0] = cells[a];
+    wavefront(start, targets);
+    for (std::size_t b = a + 1; b < m; ++b)
+    {
+      flood_[cells[b] >> 6] &= ~(1ull << (cells[b] & 63));
+      if (test(visited_, cells[b]))
+        out[a * m + b] = out[b * m + a] = dist_[cells[b]] * scale;
+    }
+  }
+  if (m > 1)
+  {
+    resetWavefront();
+    wavefront(starts_);
+  }
+  return out;
 }
 
 double FrontierDetector::pathDistance(const Cell& c) const

@@ -13,6 +13,8 @@ bool parseStrategy(const std::string& name, Strategy& out)
     out = Strategy::kFarthest;
   else if (name == "combined")
     out = Strategy::kCombined;
+  else if (name == "tour")
+    out = Strategy::kTour;
   else
     return false;
   return true;
@@ -28,6 +30,8 @@ std::string toString(Strategy s)
       return "farthest";
     case Strategy::kCombined:
       return "combined";
+    case Strategy::kTour:
+      return "tour";
   }
   return "?";
 }
@@ -66,7 +70,7 @@ bool FrontierParams::validate(std::string* why) const
     s << "gain_rays " << gain_rays << " must be in [1, 10000]";
   Strategy st;
   if (s.str().empty() && !parseStrategy(strategy, st))
-    s << "strategy '" << strategy << "' must be nearest, farthest or combined";
+    s << "strategy '" << strategy << "' must be nearest, farthest, combined or tour";
   finite_nonneg("w_dist", w_dist);
   finite_nonneg("w_orient", w_orient);
   finite_nonneg("w_gain", w_gain);
@@ -74,6 +78,8 @@ bool FrontierParams::validate(std::string* why) const
   finite_nonneg("min_distance", min_distance);
   finite_nonneg("hysteresis_margin", hysteresis_margin);
   finite_nonneg("hysteresis_radius", hysteresis_radius);
+  if (s.str().empty() && (tour_max_frontiers < 1 || tour_max_frontiers > 1000))
+    s << "tour_max_frontiers " << tour_max_frontiers << " must be in [1, 1000]";
   if (why)
     *why = s.str();
   return s.str().empty();

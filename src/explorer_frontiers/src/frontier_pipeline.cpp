@@ -105,7 +105,11 @@ FrontierResult FrontierPipeline::update(const explorer_core::Pose2D& robot, doub
                                                                                   params_.min_narrow_gain);
                                         }),
                          result.frontiers.end());
-  result.selected = selector_.select(result.frontiers, robot, grid_.geometry.resolution, now);
+  // The tour strategy's legs between viewpoints: one wavefront per frontier it tours.
+  FrontierSelector::ViewpointDistances distances;
+  if (params_.strategyEnum() == Strategy::kTour)
+    distances = [&](const std::vector<int>& nodes) { return detector_.viewpointDistances(result.frontiers, nodes); };
+  result.selected = selector_.select(result.frontiers, robot, grid_.geometry.resolution, now, distances);
   return result;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "explorer_frontiers/frontier_tour.h"
+
 namespace explorer_frontiers
 {
 void Blacklist::add(double x, double y, double radius, double duration, double now)
@@ -40,8 +42,64 @@ FrontierSelector::FrontierSelector(const FrontierParams& params) : params_(param
   strategy_ = params_.strategyEnum();
 }
 
+void FrontierSelector::tourCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group,
+                                 const ViewpointDistances& distances)
+{
+  std::vector<int> nodes;
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+    if (group[i] <= 1)
+      nodes.push_back(static_cast<int>(i));
+  if (nodes.empty())
+    return;
+  // The nearest tour_max_frontiers (path distance) make the tour: one wavefront each.
+  std::stable_sort(nodes.begin(), nodes.end(),
+                   [&](int a, int b) { return frontiers[a].path_distance < frontiers[b].path_distance; });
+  std::vector<int> rest;
+  if (nodes.size() > static_cast<std::size_t>(params_.tour_max_frontiers))
+  {
+    rest.assign(nodes.begin() + params_.tour_max_frontiers, nodes.end());
+    nodes.resize(params_.tour_max_frontiers);
+  }
+  const int m = static_cast<int>(nodes.size());
+  std::vector<double> legs = distances ? distances(nodes) : std::vector<double>();
+  if (legs.size() != static_cast<std::size_t>(m) * m)
+    legs.assign(static_cast<std::size_t>(m) * m, std::numeric_limits<double>::infinity());
+  std::vector<double> first(m);
+  for (int a = 0; a < m; ++a)
+  {
+    const Frontier& fa = frontiers[nodes[a]];
+    first[a] = fa.path_distance;
+    for (int b = 0; b < m; ++b)
+    {
+      const Frontier& fb = frontiers[nodes[b]];
+      double& c = legs[a * m + b];
+      // Without a path between them (or without distances at all): the lower bound, and never more
+      // than the way through the robot's position, which exists.
+      if (!std::isfinite(c))
+        c = a == b ? 0.0
+                   : std::max(std::hypot(fa.viewpoint.x - fb.viewpoint.x, fa.viewpoint.y - fb.viewpoint.y),
+                              std::abs(fa.path_distance - fb.path_distance));
+      c = std::min(c, fa.path_distance + fb.path_distance);
+    }
+  }
+  const std::vector<double> tour = explorer_frontiers::tourCosts(first, legs, m);
+  double longest = 0.0;
+  for (int a = 0; a < m; ++a)
+  {
+    Frontier& f = frontiers[nodes[a]];
+    f.cost = params_.w_dist * tour[a] + params_.w_orient * f.heading_change;
+    longest = std::max(longest, tour[a] - first[a]);
+  }
+  // Beyond the tour's reach: after every frontier in it.
+  for (int i : rest)
+  {
+    Frontier& f = frontiers[i];
+    f.cost = params_.w_dist * (f.path_distance + longest) + params_.w_orient * f.heading_change;
+  }
+}
+
 int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution,
-                             double now)
+                             double now, const ViewpointDistances& distances)
 {
   blacklist_.prune(now);
   // Rank key: group (0 preferred, 1 closer than min_distance, 2 blacklisted, 3 unreachable), cost.
@@ -68,6 +126,8 @@ int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_co
     for (int& gr : group)
       if (gr == 1)
         gr = 0;
+  if (strategy_ == Strategy::kTour)
+    tourCosts(frontiers, group, distances);
   // Hysteresis as a cost bonus for the frontier that continues the previous goal, so that the
   // published costs agree with the ranking.
   if (has_previous_)

@@ -499,6 +499,70 @@ TEST(Gain, MoreUnknownVisibleMeansMoreGain)
   EXPECT_EQ(&r.frontiers[r.selected], hall);  // the combined cost prefers the hall
 }
 
+TEST(Reachability, ViewpointDistancesGoRoundWallsAndLeaveTheRobotsWavefront)
+{
+  // Two rooms side by side, joined by a door at their bottom end; a frontier at the top of each
+  // and one on the left room's outer wall. The robot stands in the door.
+  OccupancyGrid g = makeGrid(60, 40, kOccupied);
+  fillRect(g, 1, 1, 27, 38, kFree);
+  fillRect(g, 32, 1, 57, 38, kFree);
+  fillRect(g, 28, 1, 31, 8, kFree);  // the door
+  fillRect(g, 5, 39, 20, 39, kUnknown);
+  fillRect(g, 40, 39, 55, 39, kUnknown);
+  fillRect(g, 0, 20, 0, 30, kUnknown);
+  FrontierParams p = smallRobot();
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  ASSERT_EQ(fs.size(), 3u);
+  const Pose2D robot = at(g, 29, 4);
+  ASSERT_EQ(d.computeReachability(robot, fs, err), ReachStatus::kOk) << err;
+  std::vector<double> before;
+  for (const Frontier& f : fs)
+  {
+    ASSERT_TRUE(f.reachable);
+    before.push_back(d.pathDistance(f.viewpoint_cell));
+  }
+  const std::vector<double> m = d.viewpointDistances(fs, {0, 1, 2});
+  ASSERT_EQ(m.size(), 9u);
+  for (int a = 0; a < 3; ++a)
+  {
+    EXPECT_EQ(m[a * 3 + a], 0.0);
+    for (int b = 0; b < 3; ++b)
+    {
+      EXPECT_TRUE(std::isfinite(m[a * 3 + b]));
+      EXPECT_EQ(m[a * 3 + b], m[b * 3 + a]);
+      const double straight = std::hypot(fs[a].viewpoint.x - fs[b].viewpoint.x, fs[a].viewpoint.y - fs[b].viewpoint.y);
+      EXPECT_GE(m[a * 3 + b], straight * 0.98);
+    }
+  }
+  // The robot's wavefront is left as it was.
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    EXPECT_EQ(d.pathDistance(fs[i].viewpoint_cell), before[i]);
+  // Between the two tops: down to the door and up again, well over the 3.5 m straight line, and
+  // about the two robot distances (the robot stands on that way).
+  int top_left = -1, top_right = -1;
+  for (int i = 0; i < 3; ++i)
+    if (fs[i].viewpoint.y > 3.0)
+      (fs[i].viewpoint.x < 2.8 ? top_left : top_right) = i;
+  ASSERT_GE(top_left, 0);
+  ASSERT_GE(top_right, 0);
+  const double across = m[top_left * 3 + top_right];
+  EXPECT_GT(across, 2.0 * std::hypot(fs[top_left].viewpoint.x - fs[top_right].viewpoint.x, 0.0));
+  EXPECT_NEAR(across, before[top_left] + before[top_right], 0.5);
+  // Each entry is what a wavefront from that viewpoint alone finds (early stop or not), within
+  // the footprint the robot's own wavefront starts from.
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<Frontier> again = fs;
+    ASSERT_EQ(d.computeReachability(fs[a].viewpoint, again, err), ReachStatus::kOk) << err;
+    for (int b = 0; b < 3; ++b)
+      EXPECT_NEAR(m[a * 3 + b], d.pathDistance(fs[b].viewpoint_cell), p.robot_radius + 0.15) << a << " " << b;
+  }
+  EXPECT_TRUE(d.viewpointDistances(fs, {}).empty());
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -182,6 +182,99 @@ TEST(Hysteresis, NearEqualFrontiersDoNotFlip)
   EXPECT_NEAR(fs[0].viewpoint.y, 3.2, 1e-12);
 }
 
+TEST(Strategies, TourPicksTheFirstStopOfTheShortestTourNotTheNearest)
+{
+  // A corridor along x with the robot at the origin: frontiers at -2, +1.5 and +6 (path distances
+  // along the corridor). Nearest takes +1.5 and leaves -2 for a return trip past the robot; the
+  // tour takes -2 first (2 + 3.5 + 4.5 = 10 m against 1.5 + 3.5 + 8 = 13 m).
+  const Pose2D robot{0, 0, M_PI / 2};  // facing across the corridor: the same turn to each
+  auto make = [] {
+    return std::vector<Frontier>{frontierAt(1.5, 0, 1.5), frontierAt(-2, 0, 2.0), frontierAt(6, 0, 6.0)};
+  };
+  const FrontierParams p = withStrategy("tour");
+  const double turn = p.w_orient * M_PI / 2;
+  {
+    FrontierSelector sel(p);
+    auto fs = make();
+    ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].viewpoint.x, -2.0, 1e-12);
+    EXPECT_NEAR(fs[0].cost, 10.0 + turn, 1e-9);
+    EXPECT_NEAR(fs[1].cost, 13.0 + turn, 1e-9);
+  }
+  {
+    FrontierSelector nearest(withStrategy("nearest"));
+    auto fs = make();
+    ASSERT_EQ(nearest.select(fs, robot, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].viewpoint.x, 1.5, 1e-12);
+  }
+  // Beyond tour_max_frontiers (the nearest by path first), the rest rank after the tour.
+  {
+    FrontierParams q = p;
+    q.tour_max_frontiers = 2;
+    FrontierSelector sel(q);
+    auto fs = make();
+    ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].viewpoint.x, 1.5, 1e-12);
+    EXPECT_NEAR(fs[0].cost, 1.5 + 3.5 + turn, 1e-9);
+    EXPECT_NEAR(fs[1].cost, 2.0 + 3.5 + turn, 1e-9);
+    EXPECT_NEAR(fs[2].viewpoint.x, 6.0, 1e-12);
+    EXPECT_NEAR(fs[2].cost, 6.0 + 3.5 + turn, 1e-9);
+  }
+  // Blacklisted and unreachable frontiers are not in the tour.
+  {
+    FrontierSelector sel(p);
+    auto fs = make();
+    fs.push_back(frontierAt(3, 0, -1.0));
+    sel.blacklist().add(6, 0, 0.3, 0.0, 0.0);
+    ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].viewpoint.x, 1.5, 1e-12);
+    EXPECT_NEAR(fs[0].cost, 1.5 + 3.5 + turn, 1e-9);
+    EXPECT_TRUE(fs[2].blacklisted);
+    EXPECT_FALSE(fs[3].reachable);
+  }
+}
+
+TEST(Strategies, TourUsesTheLegsBetweenViewpointsItIsGiven)
+{
+  // A and B lie either side of a wall that starts at the robot, C behind the robot. A to B is 4 m
+  // straight but 5.66 m round the wall's end (the caller's path distances), so from A the tour
+  // goes to C next and B last. The robot faces A.
+  const FrontierParams p = withStrategy("tour");
+  const Pose2D robot{0, 0, M_PI / 4};
+  const double to_a = std::hypot(2.0, 2.0), a_to_c = std::hypot(5.0, 2.0);
+  auto make = [&] {
+    return std::vector<Frontier>{frontierAt(2, 2, to_a), frontierAt(2, -2, to_a), frontierAt(-3, 0, 3.0)};
+  };
+  std::vector<Frontier> fs = make();
+  std::vector<std::vector<int>> asked;
+  const auto legs = [&](const std::vector<int>& nodes) {
+    asked.push_back(nodes);
+    const std::size_t m = nodes.size();
+    std::vector<double> c(m * m, 0.0);
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = 0; b < m; ++b)
+      {
+        const Pose2D& va = fs[nodes[a]].viewpoint;
+        const Pose2D& vb = fs[nodes[b]].viewpoint;
+        const bool across = va.x > 0 && vb.x > 0 && va.y * vb.y < 0;
+        c[a * m + b] = across ? 2.0 * to_a : std::hypot(va.x - vb.x, va.y - vb.y);
+      }
+    return c;
+  };
+  FrontierSelector sel(p);
+  ASSERT_EQ(sel.select(fs, robot, kRes, 0.0, legs), 0);
+  ASSERT_EQ(asked.size(), 1u);
+  EXPECT_EQ(asked[0].size(), 3u);
+  EXPECT_NEAR(fs[0].viewpoint.y, 2.0, 1e-12);
+  EXPECT_NEAR(fs[0].cost, to_a + 2.0 * a_to_c, 1e-9);
+  // Without them, the straight 4 m from A to B: A, B, then C.
+  FrontierSelector bound(p);
+  std::vector<Frontier> again = make();
+  ASSERT_EQ(bound.select(again, robot, kRes, 0.0), 0);
+  EXPECT_NEAR(again[0].viewpoint.y, 2.0, 1e-12);
+  EXPECT_NEAR(again[0].cost, to_a + 4.0 + a_to_c, 1e-9);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -4,7 +4,7 @@
 <launch>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
   <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
-  <arg name="strategy" default="combined"/>
+  <arg name="strategy" default="" doc="empty: frontiers.yaml's"/>
   <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
   <arg name="max_time" default="0"/>
   <arg name="seed" default="1"/>
@@ -26,7 +26,7 @@
         output="screen" required="true">
     <rosparam command="load" file="$(arg robot_profile)"/>
     <rosparam command="load" file="$(arg config_dir)/frontiers.yaml"/>
-    <param name="strategy" value="$(arg strategy)"/>
+    <param if="$(eval strategy != '')" name="strategy" value="$(arg strategy)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="planner" args="load explorer_planner/PlannerNodelet manager"

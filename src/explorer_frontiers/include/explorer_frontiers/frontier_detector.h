@@ -187,6 +187,15 @@ public:
   /// Path distance [m] from the robot to a cell after computeReachability(); -1 when unreachable.
   double pathDistance(const explorer_core::Cell& c) const;
 
+  /**
+   * Path distances [m] between the viewpoints of frontiers[nodes[a]] and frontiers[nodes[b]], after
+   * computeReachability(): an nodes.size()^2 matrix, row-major, +inf where the wavefront from a's
+   * viewpoint does not reach b's (only through dilated cells a robot may start in). One wavefront
+   * per node, each stopped once it has reached every other node; then the robot's wavefront is
+   * restored, so pathDistance() still answers for the robot. Nodes must be reachable frontiers.
+   */
+  std::vector<double> viewpointDistances(const std::vector<Frontier>& frontiers, const std::vector<int>& nodes);
+
   /// Cells the last wavefront reached (its cost is proportional to this).
   std::size_t reachedCells() const { return reached_.size; }
 
@@ -213,7 +222,9 @@ private:
   int narrowReach() const;
   void splitAndEmit(std::vector<explorer_core::Cell>& cells, std::vector<Frontier>& out) const;
   void resetWavefront();
-  void wavefront(const std::vector<std::size_t>& starts);
+  /// Dijkstra from `starts`; with `targets` > 0 it stops once that many cells marked in flood_
+  /// have been settled.
+  void wavefront(const std::vector<std::size_t>& starts, std::size_t targets = 0);
   void placeViewpoint(Frontier& f);
   /// The reachable clear cell nearest to `m` within `r` cells (after the wavefront); false if none.
   bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;

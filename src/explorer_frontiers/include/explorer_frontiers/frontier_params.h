@@ -13,7 +13,11 @@ enum class Strategy
 {
   kNearest,   ///< shortest path distance
   kFarthest,  ///< longest path distance
-  kCombined   ///< w_dist * distance + w_orient * heading change - w_gain * gain - w_size * length
+  kCombined,  ///< w_dist * distance + w_orient * heading change - w_gain * gain - w_size * length
+  /// w_dist * (distance + the shortest open tour from there through every other selectable
+  /// frontier, on path distances) + w_orient * heading change: the first stop of a tour through
+  /// them all, so that a frontier left behind now is not a return trip later
+  kTour
 };
 
 bool parseStrategy(const std::string& name, Strategy& out);
@@ -57,7 +61,7 @@ struct FrontierParams
   int gain_rays{90};
 
   // Selection.
-  std::string strategy{"combined"};  ///< nearest | farthest | combined
+  std::string strategy{"combined"};  ///< nearest | farthest | combined | tour
   double w_dist{1.0};                ///< cost per metre of path
   double w_orient{0.5};              ///< cost per radian of heading change
   double w_gain{0.1};                ///< cost reduction per m^2 of visible unknown area
@@ -65,6 +69,9 @@ struct FrontierParams
   double min_distance{1.0};          ///< [m] frontiers at least this far (path) are preferred
   double hysteresis_margin{0.5};     ///< keep the previous goal unless another is better by this much (cost)
   double hysteresis_radius{0.5};     ///< [m] a frontier within this of the previous goal is "the same"
+  /// tour: the tour runs through this many selectable frontiers, the nearest by path distance (one
+  /// wavefront each); the others rank after them
+  int tour_max_frontiers{40};
 
   /// Refuses inconsistent values; `why` names the parameter and its value.
   bool validate(std::string* why = nullptr) const;
@@ -103,6 +110,7 @@ struct FrontierParams
     get("min_distance", min_distance);
     get("hysteresis_margin", hysteresis_margin);
     get("hysteresis_radius", hysteresis_radius);
+    get("tour_max_frontiers", tour_max_frontiers);
   }
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -30,7 +31,8 @@ inline double combinedCost(const FrontierParams& p, double path_distance, double
   return p.w_dist * path_distance + p.w_orient * heading_change - p.w_gain * gain_area - p.w_size * length;
 }
 
-/// Cost of a reachable frontier under a strategy: nearest = distance, farthest = -distance.
+/// Cost of a reachable frontier under a strategy: nearest = distance, farthest = -distance (the
+/// tour's cost needs every frontier at once: FrontierSelector::select).
 inline double strategyCost(const FrontierParams& p, Strategy s, double path_distance, double heading_change,
                            double gain_area, double length)
 {
@@ -41,6 +43,7 @@ inline double strategyCost(const FrontierParams& p, Strategy s, double path_dist
     case Strategy::kFarthest:
       return -path_distance;
     case Strategy::kCombined:
+    case Strategy::kTour:
       break;
   }
   return combinedCost(p, path_distance, heading_change, gain_area, length);
@@ -86,6 +89,11 @@ private:
 class FrontierSelector
 {
 public:
+  /// Path distances [m] between the viewpoints of the frontiers at `nodes` (indices into the
+  /// vector given to select()): a nodes.size()^2 row-major matrix, +inf where there is no path
+  /// (FrontierDetector::viewpointDistances).
+  using ViewpointDistances = std::function<std::vector<double>(const std::vector<int>& nodes)>;
+
   /// @throws std::invalid_argument when params.validate() fails
   explicit FrontierSelector(const FrontierParams& params);
 
@@ -95,8 +103,11 @@ public:
    * when no frontier is selectable. Frontiers need reachability and gain already computed.
    * @param resolution map cell size [m] (gain cells -> m^2)
    * @param now caller's time [s] for the blacklist
+   * @param distances for the tour strategy; without it the legs between viewpoints are their
+   *        lower bound from the robot's path distances, max(straight line, |d_i - d_j|)
    */
-  int select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution, double now);
+  int select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution, double now,
+             const ViewpointDistances& distances = {});
 
   Blacklist& blacklist() { return blacklist_; }
   const Blacklist& blacklist() const { return blacklist_; }
@@ -105,6 +116,9 @@ public:
   bool hasPrevious() const { return has_previous_; }
 
 private:
+  /// The tour strategy's cost of every selectable frontier (group 0 or 1).
+  void tourCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group, const ViewpointDistances& distances);
+
   FrontierParams params_;
   Strategy strategy_;
   Blacklist blacklist_;

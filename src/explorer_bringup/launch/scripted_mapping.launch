@@ -13,6 +13,7 @@
   <arg name="rviz" default="false"/>
   <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
   <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
+  <arg name="drive_speed" default="" doc="[m/s] the driver's top speed, and the simulator's limit (the robot profile's 0.5 m/s is a software limit; the Kobuki's hardware limit is 0.7); empty: their defaults"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find explorer_bringup)/urdf/turtlebot2.urdf"/>
@@ -33,6 +34,7 @@
     <param name="speed_factor" value="$(arg speed)"/>
     <param name="publish_static_tf" value="false"/>
     <rosparam if="$(eval odom_noise != '')" command="load" file="$(arg odom_noise)"/>
+    <param if="$(eval drive_speed != '')" name="max_linear_velocity" value="$(arg drive_speed)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="mapping" args="load explorer_mapping/MappingNodelet manager"
@@ -45,6 +47,7 @@
 
   <node pkg="explorer_sim" type="waypoint_driver.py" name="driver" output="screen">
     <param name="route" value="$(arg route)"/>
+    <param if="$(eval drive_speed != '')" name="max_linear_velocity" value="$(arg drive_speed)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>

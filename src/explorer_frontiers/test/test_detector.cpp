@@ -563,6 +563,36 @@ TEST(Reachability, ViewpointDistancesGoRoundWallsAndLeaveTheRobotsWavefront)
   EXPECT_TRUE(d.viewpointDistances(fs, {}).empty());
 }
 
+TEST(Reachability, ThePipelinesTourTakesTheCorridorsFarEndBeforeTheOpeningNearby)
+{
+  // A corridor along x, unknown beyond both ends, and an opening in its upper wall 1.5 m to the
+  // right of the robot. Nearest takes the opening and comes back past the robot for the left end;
+  // the tour, on the pipeline's own legs between viewpoints, takes the left end first.
+  OccupancyGrid g = makeGrid(80, 14, kOccupied);
+  fillRect(g, 1, 1, 78, 10, kFree);
+  fillRect(g, 0, 1, 0, 10, kUnknown);
+  fillRect(g, 79, 1, 79, 10, kUnknown);
+  fillRect(g, 42, 11, 48, 13, kUnknown);
+  const auto selected = [&](const std::string& strategy) {
+    FrontierParams p = smallRobot();
+    p.strategy = strategy;
+    p.min_distance = 0.0;
+    FrontierPipeline pipe(p);
+    std::string err;
+    EXPECT_TRUE(pipe.setMap(g, err)) << err;
+    EXPECT_EQ(pipe.clusters().size(), 3u);
+    const FrontierResult r = pipe.update(Pose2D{3.05, 0.55, M_PI / 2}, 0.0);
+    EXPECT_EQ(r.status, ReachStatus::kOk) << r.message;
+    EXPECT_EQ(r.selected, 0);
+    return r.frontiers.empty() ? Pose2D{} : r.frontiers[0].viewpoint;
+  };
+  const Pose2D nearest = selected("nearest");
+  EXPECT_GT(nearest.x, 4.0);
+  EXPECT_LT(nearest.x, 5.0);
+  const Pose2D tour = selected("tour");
+  EXPECT_LT(tour.x, 0.5);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}
   src/grid_search.cpp
   src/inflation.cpp
   src/map_io.cpp
+  src/open_tour.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBS} yaml-cpp)
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "explorer_core/grid.h"
+#include "explorer_core/open_tour.h"
 #include "seeable_area.h"
 
 namespace explorer_core
@@ -62,15 +63,10 @@ struct Tour
 std::vector<float> geodesicDistances(const cv::Mat& passable, const Cell& source,
                                      double max_cells = std::numeric_limits<double>::infinity());
 
-/// Length of the open tour order[0] -> order[1] -> ... on the distance matrix d (d[i][j]).
-double openTourLength(const std::vector<int>& order, const std::vector<std::vector<double>>& d);
-
-/**
- * Shortens an open tour that must start at order[0] (and may end anywhere): 2-opt (segment
- * reversal, the last segment included) and Or-opt (moving runs of 1-3 stops, either way round),
- * until neither improves by more than 1e-9.
- */
-void improveOpenTour(std::vector<int>& order, const std::vector<std::vector<double>>& d);
+// The open-tour improvement is the core library's (explorer_core/open_tour.h), shared with the
+// frontier selection's tour strategy.
+using explorer_core::improveOpenTour;
+using explorer_core::openTourLength;
 
 /**
  * The oracle tour from (x, y) [m] (its cell must be in `component`, seeable::reachableComponent)

@@ -9,7 +9,7 @@ namespace explorer_frontiers
 {
 /**
  * A short open path through all `n` nodes that begins at node `first`: nearest neighbour, then
- * 2-opt (segment reversal) and or-opt (moving a run of 1-3 nodes) until no move shortens it.
+ * 2-opt and or-opt until no move shortens it (explorer_core::improveOpenTour, the oracle tour's).
  * @param cost n x n, row-major, symmetric, finite, >= 0 [m]
  * @param length if not null, the path's length (sum of the costs of its legs)
  * @return the visiting order, first == `first`; empty when n == 0 or `first` is out of range

@@ -90,7 +90,8 @@ void FrontierSelector::tourCosts(std::vector<Frontier>& frontiers, const std::ve
     f.cost = params_.w_dist * tour[a] + params_.w_orient * f.heading_change;
     longest = std::max(longest, tour[a] - first[a]);
   }
-  // Beyond the tour's reach: after every frontier in it.
+  // Beyond the tour's reach: their path distance plus the longest rest of a tour, so they rank
+  // after the tour's nodes (which are nearer) up to the heading term.
   for (int i : rest)
   {
     Frontier& f = frontiers[i];

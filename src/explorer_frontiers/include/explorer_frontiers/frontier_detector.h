@@ -190,9 +190,10 @@ public:
   /**
    * Path distances [m] between the viewpoints of frontiers[nodes[a]] and frontiers[nodes[b]], after
    * computeReachability(): an nodes.size()^2 matrix, row-major, +inf where the wavefront from a's
-   * viewpoint does not reach b's (only through dilated cells a robot may start in). One wavefront
-   * per node, each stopped once it has reached every other node; then the robot's wavefront is
-   * restored, so pathDistance() still answers for the robot. Nodes must be reachable frontiers.
+   * viewpoint does not reach b's (only through dilated cells a robot may start in). The legs are
+   * symmetric: one wavefront per node but the last, each stopped once it has settled the nodes
+   * after it; then the robot's wavefront is restored, so pathDistance() still answers for the
+   * robot. Nodes must be reachable frontiers.
    */
   std::vector<double> viewpointDistances(const std::vector<Frontier>& frontiers, const std::vector<int>& nodes);
 

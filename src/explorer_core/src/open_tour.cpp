@@ -4,6 +4,29 @@
 
 namespace explorer_core
 {
+std::vector<int> nearestNeighbourTour(const std::vector<std::vector<double>>& d, int first)
+{
+  const int n = static_cast<int>(d.size());
+  std::vector<int> order;
+  if (first < 0 || first >= n)
+    return order;
+  std::vector<bool> used(n, false);
+  order.reserve(n);
+  order.push_back(first);
+  used[first] = true;
+  for (int step = 1; step < n; ++step)
+  {
+    const int from = order.back();
+    int best = -1;
+    for (int j = 0; j < n; ++j)
+      if (!used[j] && (best < 0 || d[from][j] < d[from][best]))
+        best = j;
+    used[best] = true;
+    order.push_back(best);
+  }
+  return order;
+}
+
 double openTourLength(const std::vector<int>& order, const std::vector<std::vector<double>>& d)
 {
   double len = 0.0;

@@ -517,19 +517,12 @@ bool planTour(const OccupancyGrid& world, const seeable::Component& component, c
     return out;
   };
   {
-    std::vector<int> order{ 0 };
-    std::vector<bool> used(chosen.size(), false);
-    used[0] = true;
-    for (std::size_t step = 1; step < chosen.size(); ++step)
-    {
-      int best = -1;
-      const int from = chosen[order.back()];
-      for (std::size_t j = 1; j < chosen.size(); ++j)
-        if (!used[j] && (best < 0 || st.dist(from, chosen[j]) < st.dist(from, chosen[best])))
-          best = static_cast<int>(j);
-      used[best] = true;
-      order.push_back(best);
-    }
+    const int n = static_cast<int>(chosen.size());
+    std::vector<std::vector<double>> d(n, std::vector<double>(n, 0.0));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < i; ++j)
+        d[i][j] = d[j][i] = st.dist(chosen[i], chosen[j]);
+    const std::vector<int> order = nearestNeighbourTour(d, 0);
     std::vector<int> stops;
     for (const int i : order)
       stops.push_back(chosen[i]);

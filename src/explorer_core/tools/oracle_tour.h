@@ -66,6 +66,7 @@ std::vector<float> geodesicDistances(const cv::Mat& passable, const Cell& source
 // The open-tour improvement is the core library's (explorer_core/open_tour.h), shared with the
 // frontier selection's tour strategy.
 using explorer_core::improveOpenTour;
+using explorer_core::nearestNeighbourTour;
 using explorer_core::openTourLength;
 
 /**

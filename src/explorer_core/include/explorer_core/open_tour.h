@@ -6,6 +6,10 @@
 
 namespace explorer_core
 {
+/// An open tour from `first` that always goes on to the nearest stop not yet visited (ties to the
+/// lower index) on the distance matrix d (d[i][j]); empty when `first` is not a stop.
+std::vector<int> nearestNeighbourTour(const std::vector<std::vector<double>>& d, int first);
+
 /// Length of the open tour order[0] -> order[1] -> ... on the distance matrix d (d[i][j]).
 double openTourLength(const std::vector<int>& order, const std::vector<std::vector<double>>& d);
 

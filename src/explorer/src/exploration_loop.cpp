@@ -393,7 +393,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
     return cmd;
   if (started_at_ < 0.0 && in.map_ready && in.pose)
     started_at_ = in.now;
-  if (params_.max_time > 0.0 && started_at_ >= 0.0 && in.now - started_at_ >= params_.max_time)
+  if (timeUp(in.now))
   {
     finish(LoopState::kStopped, Outcome::kMaxTime, cmd);
     return cmd;

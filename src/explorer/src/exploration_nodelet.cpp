@@ -417,8 +417,17 @@ private:
       return;
     }
 
+    if (recovery_ && loop_->timeUp(in.now))
+    {
+      // max_time is kept to the loop's step, not to the end of an escape move (up to 15 s).
+      NODELET_WARN("explorer: max_time reached during a recovery: stopping it");
+      endRecovery(true);
+      escape_pending_ = false;
+    }
     if (recovery_)
       return;  // the controller drives the escape path; the loop resumes when it is done
+    if (escape_pending_ && loop_->timeUp(in.now))
+      escape_pending_ = false;
     if (escape_pending_)
     {
       constexpr double kCancelSettle = 1.0;  // [s]
@@ -428,7 +437,8 @@ private:
       if (in.pose && startRecovery(*in.pose))
         return;
     }
-    if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && needsRecovery(in.goal_status, *in.pose))
+    if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && !loop_->timeUp(in.now) &&
+        needsRecovery(in.goal_status, *in.pose))
     {
       recovery_done_for_goal_ = true;
       if (startRecovery(*in.pose))
@@ -537,7 +547,18 @@ private:
     done_without_result_since_ = -1.0;
     recovery_done_for_goal_ = false;
     goal_ = g.target_pose;
-    NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
+    // The frontier it was chosen for, so that a log says why (a goal that is no frontier's viewpoint,
+    // such as the return to the start, has none).
+    const FrontierGoal* chosen = nullptr;
+    if (frontiers_)
+      for (const auto& f : *frontiers_)
+        if (std::hypot(f.viewpoint.x - goal.x, f.viewpoint.y - goal.y) < 1e-6)
+          chosen = &f;
+    if (chosen)
+      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad): gain %.2f m2, path %.2f m, cost %.2f", goal.x, goal.y,
+                   goal.yaw, chosen->gain_area, chosen->path_distance, chosen->cost);
+    else
+      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
   }
 
   void complete()

@@ -374,8 +374,11 @@ TEST(ExplorationLoop, MaxTimeStopsAndCancels)
   LoopParams p = testParams();
   p.max_time = 100.0;
   ExplorationLoop loop{p};
+  EXPECT_FALSE(loop.timeUp(10.0));  // not started
   loop.step(ready(10.0, {kA}));
   EXPECT_FALSE(loop.step(ready(109.0, {kA}, GoalStatus::kActive, Pose2D{2.9, 0, 0})).finished);
+  EXPECT_FALSE(loop.timeUp(109.9));
+  EXPECT_TRUE(loop.timeUp(110.0));  // what the nodelet asks before it steps (during a recovery)
   const auto cmd = loop.step(ready(110.0, {kA}, GoalStatus::kActive, Pose2D{2.9, 0, 0}));
   EXPECT_TRUE(cmd.finished);
   EXPECT_TRUE(cmd.cancel_goal);

@@ -217,6 +217,11 @@ public:
   unsigned switches() const { return switches_; }
   /// Stall recoveries so far.
   unsigned stalls() const { return stalls_; }
+  /// True once the exploration has run for max_time (the next step() ends it as max_time).
+  bool timeUp(double now) const
+  {
+    return params_.max_time > 0.0 && started_at_ >= 0.0 && now - started_at_ >= params_.max_time;
+  }
   /// Frontiers left out of the last selection because their viewpoint was already reached.
   std::size_t exhaustedFrontiers() const { return exhausted_frontiers_; }
   /// Frontiers left out of the last selection because they would show less than min_frontier_gain.

@@ -99,6 +99,8 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   uint64_t* __restrict co = clear_.data() + o;
   uint64_t* __restrict dout = dilated_.data() + o;
   uint64_t* __restrict eo = edge_.data() + o;
+  const uint64_t* __restrict un = unknown_.data() + o;
+  uint64_t* __restrict bo = blind_.data() + o;
   long count = 0;
   if (!collect)  // update(): the frontier count follows the rows that are redone
     for (int k = 0; k < words; ++k)
@@ -112,6 +114,7 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
     eo[k] = near_unknown & infl;
     co[k] = f & ~infl;
     dout[k] = f & infl;
+    bo[k] = un[k] & infl;
   }
   // Border cells are never traversed: the wavefront's neighbours then need no bounds checks.
   if (y == 0 || y == h - 1)
@@ -496,7 +499,7 @@ bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
     words_ = explorer_core::packedWords(g.width);
     row_bits_ = row_bits;
     const std::size_t n = static_cast<std::size_t>(words_) * g.height;
-    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &edge_, &visited_, &flood_})
+    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &edge_, &blind_, &visited_, &flood_})
       m->assign(n, 0);
     dist_.resize(row_bits_ * g.height);  // left unwritten (see HugePageAllocator::construct)
     unknown_h_.assign(3 * static_cast<std::size_t>(words_), 0);
@@ -939,6 +942,46 @@ void FrontierDetector::knownBox(Cell& lo, Cell& hi) const
   }
 }
 
+void FrontierDetector::closeWallGaps()
+{
+  const GridGeometry& g = grid_->geometry;
+  const int w = g.width, h = g.height;
+  walled_.assign(static_cast<std::size_t>(words_) * h, 0);
+  const int max_run = static_cast<int>(std::floor(params_.gain_wall_gap / g.resolution + 1e-9));
+  if (max_run <= 0)
+    return;
+  const int8_t* data = grid_->data.data();
+  // One row-major pass: the last obstacle cell of the current row, and of each column, after which
+  // only unknown cells came (-1: none, or a free cell since).
+  column_last_.assign(static_cast<std::size_t>(w), -1);
+  for (int y = 0; y < h; ++y)
+  {
+    int row_last = -1;
+    const int8_t* row = data + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x)
+    {
+      const int8_t v = row[x];
+      int& col_last = column_last_[static_cast<std::size_t>(x)];
+      if (thresholds_.isOccupied(v))
+      {
+        if (row_last >= 0 && x - row_last - 1 > 0 && x - row_last - 1 <= max_run)
+          for (int cx = row_last + 1; cx < x; ++cx)
+            walled_[bit(cx, y) >> 6] |= 1ull << (bit(cx, y) & 63);
+        if (col_last >= 0 && y - col_last - 1 > 0 && y - col_last - 1 <= max_run)
+          for (int cy = col_last + 1; cy < y; ++cy)
+            walled_[bit(x, cy) >> 6] |= 1ull << (bit(x, cy) & 63);
+        row_last = x;
+        col_last = y;
+      }
+      else if (!thresholds_.isUnknown(v))
+      {
+        row_last = -1;
+        col_last = -1;
+      }
+    }
+  }
+}
+
 std::vector<double> FrontierDetector::viewpointDistances(const std::vector<Frontier>& frontiers,
                                                          const std::vector<int>& nodes)
 {
@@ -1032,6 +1075,8 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   Cell known_lo{0, 0}, known_hi{g.width - 1, g.height - 1};
   if (std::any_of(frontiers.begin(), frontiers.end(), [](const Frontier& f) { return f.narrow && f.reachable; }))
     knownBox(known_lo, known_hi);
+  if (params_.gain_closes_gaps)
+    closeWallGaps();
   for (Frontier& f : frontiers)
   {
     f.information_gain = 0.0;
@@ -1041,6 +1086,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
     const Cell o = f.viewpoint_cell;
     const Cell lo = f.narrow ? known_lo : Cell{0, 0};
     const Cell hi = f.narrow ? known_hi : Cell{g.width - 1, g.height - 1};
+    const bool closes_gaps = params_.gain_closes_gaps && !f.narrow;
     std::size_t count = 0;
     std::size_t i = 0;
     for (const std::size_t end : gain_ray_end_)
@@ -1051,7 +1097,8 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
         if (!g.contains(cx, cy))
           break;  // the ray leaves the grid
         const int8_t v = data[g.index(cx, cy)];
-        if (thresholds_.isOccupied(v))
+        if (thresholds_.isOccupied(v) ||
+            (closes_gaps && (test(blind_, bit(cx, cy)) || test(walled_, bit(cx, cy)))))
           break;
         if (thresholds_.isUnknown(v) && cx >= lo.x && cy >= lo.y && cx <= hi.x && cy <= hi.y)
         {

@@ -68,6 +68,7 @@ bool FrontierParams::validate(std::string* why) const
     s << "sensor_range " << sensor_range << " must be in (0, 100] m";
   if (s.str().empty() && (gain_rays < 1 || gain_rays > 10000))
     s << "gain_rays " << gain_rays << " must be in [1, 10000]";
+  finite_nonneg("gain_wall_gap", gain_wall_gap);
   Strategy st;
   if (s.str().empty() && !parseStrategy(strategy, st))
     s << "strategy '" << strategy << "' must be nearest, farthest, combined or tour";

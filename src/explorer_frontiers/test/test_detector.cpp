@@ -301,13 +301,14 @@ TEST(Clustering, ANarrowFrontierIsKeptOnlyWhenItShowsEnoughUnknownArea)
 
 TEST(Viewpoints, FreeReachableAndBehindWallExcluded)
 {
-  // Two rooms separated by a solid wall; each has a frontier (unknown strip on its far side).
-  // The robot is in the left room: only the left frontier is reachable.
-  OccupancyGrid g = makeGrid(60, 30, kOccupied);
+  // Two rooms separated by a solid wall; each has a frontier (unknown space on its far side,
+  // wider than gain_wall_gap, so not a stretch of wall left unseen). The robot is in the left
+  // room: only the left frontier is reachable.
+  OccupancyGrid g = makeGrid(60, 40, kOccupied);
   fillRect(g, 1, 1, 27, 28, kFree);   // left room
   fillRect(g, 32, 1, 57, 28, kFree);  // right room behind the wall x = 28..31
-  fillRect(g, 5, 29, 20, 29, kUnknown);
-  fillRect(g, 40, 29, 55, 29, kUnknown);
+  fillRect(g, 1, 29, 26, 38, kUnknown);
+  fillRect(g, 33, 29, 56, 38, kUnknown);
   FrontierParams p = smallRobot();
   FrontierPipeline pipe(p);
   std::string err;
@@ -497,6 +498,58 @@ TEST(Gain, MoreUnknownVisibleMeansMoreGain)
   EXPECT_LE(niche->information_gain, 12.0);  // at most the niche's 10 cells (+ wall ends)
   ASSERT_GE(r.selected, 0);
   EXPECT_EQ(&r.frontiers[r.selected], hall);  // the combined cost prefers the hall
+}
+
+TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
+{
+  // A room (5 cm cells) against the outside of the building (all unknown below y = 39). A block
+  // 1.5 m long stands against the outer wall: its front face and the upper parts of its sides are
+  // known, its inside, its feet and the wall behind it are not. Beside each foot, 0.5 x 0.5 m of
+  // unknown shadow makes a frontier. The top wall has a 1 m door onto unknown space.
+  OccupancyGrid g = makeGrid(200, 140, kUnknown, 0.05);
+  fillRect(g, 19, 39, 180, 120, kOccupied);
+  fillRect(g, 20, 40, 179, 119, kFree);
+  fillRect(g, 30, 120, 49, 120, kFree);       // the door
+  fillRect(g, 80, 39, 109, 60, kUnknown);     // the block and the wall behind it, unseen ...
+  fillRect(g, 80, 60, 109, 60, kOccupied);    // ... but its front face
+  fillRect(g, 80, 50, 80, 60, kOccupied);     // and the upper parts of its sides
+  fillRect(g, 109, 50, 109, 60, kOccupied);
+  fillRect(g, 70, 40, 79, 49, kUnknown);      // the shadows beside its feet
+  fillRect(g, 110, 40, 119, 49, kUnknown);
+  auto gains = [&](bool closes, double& foot, double& door) {
+    FrontierParams p = smallRobot();
+    p.gain_closes_gaps = closes;
+    FrontierPipeline pipe(p);
+    std::string err;
+    ASSERT_TRUE(pipe.setMap(g, err)) << err;
+    const FrontierResult r = pipe.update(at(g, 100, 80), 0.0);
+    ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
+    foot = door = -1.0;
+    for (const Frontier& f : r.frontiers)
+    {
+      ASSERT_TRUE(f.reachable);
+      if (f.centroid_y > 5.9)
+        door = f.information_gain;
+      else if (f.centroid_x < 4.1 && f.centroid_y < 2.6)
+        foot = f.information_gain;
+    }
+    ASSERT_GE(foot, 0.0) << "no frontier at the block's left foot";
+    ASSERT_GE(door, 0.0) << "no frontier at the door";
+  };
+  double foot_open = 0, door_open = 0, foot_closed = 0, door_closed = 0;
+  gains(false, foot_open, door_open);
+  gains(true, foot_closed, door_closed);
+  // Without closing, the foot's rays run on through the unseen wall into the outside: more than
+  // the shadow, the block and the gap behind it could ever show (10 x 10 + 30 x 20 cells).
+  EXPECT_GT(foot_open, 700.0);
+  // Closed: the wall behind the block (a 1.5 m run between known wall cells) and the cells along
+  // known obstacles stop the rays; what is left is the shadow and the block's inside (146 cells
+  // against 956 when this was written).
+  EXPECT_LT(foot_closed, 0.25 * foot_open);
+  // The door keeps more than half of its gain (852 against 1362): only the cells along its jambs
+  // and along the far side of the wall, within the dilation, are closed.
+  EXPECT_GT(door_closed, 0.5 * door_open);
+  EXPECT_GT(door_closed, 3.0 * foot_closed);
 }
 
 TEST(Reachability, ViewpointDistancesGoRoundWallsAndLeaveTheRobotsWavefront)

@@ -132,7 +132,9 @@ const char* toString(ReachStatus s);
  *     enters dilated cells only from dilated cells.
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
  *     the distinct unknown cells that are not hidden behind an obstacle; for a narrow frontier,
- *     only those within the bounding box of the known cells.
+ *     only those within the bounding box of the known cells. With gain_closes_gaps, the unknown
+ *     cells inside the dilated obstacles, and unknown runs of at most gain_wall_gap between two
+ *     obstacle cells of a row or column, stop the rays of the other frontiers as obstacles do.
  *
  * Cost: detection is one pass over the grid that packs each row 64 cells to a word
  * (explorer_core/bit_rows.h) and derives, a few word operations per 64 cells, the packed
@@ -231,6 +233,8 @@ private:
   bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;
   /// Inclusive bounding box of the known (free or occupied) cells; lo > hi when there is none.
   void knownBox(explorer_core::Cell& lo, explorer_core::Cell& hi) const;
+  /// walled_ := unknown runs of at most gain_wall_gap between two obstacle cells of a row or column.
+  void closeWallGaps();
   double frontierNormalYaw(const Frontier& f) const;
 
   FrontierParams params_;
@@ -255,6 +259,9 @@ private:
   std::vector<uint64_t> clear_;     ///< free, outside the dilated obstacles, not on the border
   std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
   std::vector<uint64_t> edge_;      ///< frontier cells (as frontier_) but inside the dilated obstacles
+  std::vector<uint64_t> blind_;     ///< unknown cells inside the dilated obstacles (gain_closes_gaps)
+  std::vector<uint64_t> walled_;    ///< scratch of computeGain(): unknown cells in short wall gaps
+  std::vector<int> column_last_;    ///< scratch of closeWallGaps(), per column
   std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
   std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
   std::vector<uint64_t> unknown_h_;  ///< ring of 3 rows of unknown_ dilated by one cell horizontally

@@ -59,6 +59,16 @@ struct FrontierParams
   // Information gain: unknown cells seen by `gain_rays` rays cast to `sensor_range`.
   double sensor_range{4.0};  ///< [m]
   int gain_rays{90};
+  /// Gaps in known walls stop the rays and do not count, so that a gain does not run on through an
+  /// unseen stretch of wall into the unknown behind it (the outside of the building behind a desk
+  /// against its outer wall): unknown cells within the obstacle dilation (inflationRadius()) of a
+  /// known obstacle (a gap the robot could not pass: a wall seen in dashes at a grazing angle), and
+  /// unknown runs of at most gain_wall_gap between two known obstacle cells of one grid row or
+  /// column (a straight wall hidden behind a block). Narrow frontiers (doors that the dilation
+  /// nearly closes) keep their rays: their gain is bounded by the known extent instead. false: only
+  /// known obstacles stop the rays.
+  bool gain_closes_gaps{true};
+  double gain_wall_gap{2.0};  ///< [m]
 
   // Selection.
   std::string strategy{"combined"};  ///< nearest | farthest | combined | tour
@@ -102,6 +112,8 @@ struct FrontierParams
     get("viewpoint_search_radius", viewpoint_search_radius);
     get("sensor_range", sensor_range);
     get("gain_rays", gain_rays);
+    get("gain_closes_gaps", gain_closes_gaps);
+    get("gain_wall_gap", gain_wall_gap);
     get("strategy", strategy);
     get("w_dist", w_dist);
     get("w_orient", w_orient);

@@ -942,45 +942,78 @@ void FrontierDetector::knownBox(Cell& lo, Cell& hi) const
   }
 }
 
-void FrontierDetector::closeWallGaps()
+namespace detail
 {
-  const GridGeometry& g = grid_->geometry;
-  const int w = g.width, h = g.height;
-  walled_.assign(static_cast<std::size_t>(words_) * h, 0);
-  const int max_run = static_cast<int>(std::floor(params_.gain_wall_gap / g.resolution + 1e-9));
-  if (max_run <= 0)
-    return;
-  const int8_t* data = grid_->data.data();
-  // One row-major pass: the last obstacle cell of the current row, and of each column, after which
-  // only unknown cells came (-1: none, or a free cell since).
-  column_last_.assign(static_cast<std::size_t>(w), -1);
-  for (int y = 0; y < h; ++y)
+namespace
+{
+/// Whether bits lo..hi (inclusive) of a packed row are all set.
+bool allSet(const uint64_t* row, int lo, int hi)
+{
+  for (int k = lo >> 6; k <= hi >> 6; ++k)
   {
-    int row_last = -1;
-    const int8_t* row = data + static_cast<std::size_t>(y) * w;
-    for (int x = 0; x < w; ++x)
+    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
+    const uint64_t m = (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1);
+    if ((row[k] & m) != m)
+      return false;
+  }
+  return true;
+}
+
+/// Sets bits lo..hi (inclusive) of a packed row.
+void setBits(uint64_t* row, int lo, int hi)
+{
+  for (int k = lo >> 6; k <= hi >> 6; ++k)
+  {
+    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
+    row[k] |= (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1);
+  }
+}
+}  // namespace
+
+void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int height, int words, int max_run,
+                   uint64_t* out, std::vector<int>& last, std::vector<uint64_t>& clean)
+{
+  std::fill(out, out + static_cast<std::size_t>(words) * height, 0);
+  if (max_run <= 0 || width <= 0)
+    return;
+  const uint64_t last_mask = (width & 63) ? (1ull << (width & 63)) - 1 : ~0ull;
+  // Columns: last[x] is the row of column x's last obstacle cell, and clean bit x says that only
+  // unknown cells came after it (an obstacle sets it, a free cell clears it).
+  last.assign(static_cast<std::size_t>(width), -1);
+  clean.assign(static_cast<std::size_t>(words), 0);
+  for (int y = 0; y < height; ++y)
+  {
+    const std::size_t o = static_cast<std::size_t>(y) * words;
+    const uint64_t* fr = free + o;
+    const uint64_t* un = unknown + o;
+    int row_last = -1;  // this row's last obstacle cell
+    for (int k = 0; k < words; ++k)
     {
-      const int8_t v = row[x];
-      int& col_last = column_last_[static_cast<std::size_t>(x)];
-      if (thresholds_.isOccupied(v))
+      const uint64_t occ = ~(fr[k] | un[k]) & (k == words - 1 ? last_mask : ~0ull);
+      // A column run ends where an obstacle follows only unknown cells.
+      for (uint64_t m = occ & clean[k]; m; m &= m - 1)
       {
-        if (row_last >= 0 && x - row_last - 1 > 0 && x - row_last - 1 <= max_run)
-          for (int cx = row_last + 1; cx < x; ++cx)
-            walled_[bit(cx, y) >> 6] |= 1ull << (bit(cx, y) & 63);
-        if (col_last >= 0 && y - col_last - 1 > 0 && y - col_last - 1 <= max_run)
-          for (int cy = col_last + 1; cy < y; ++cy)
-            walled_[bit(x, cy) >> 6] |= 1ull << (bit(x, cy) & 63);
+        const int x = k * 64 + __builtin_ctzll(m);
+        const int gap = y - last[static_cast<std::size_t>(x)] - 1;
+        if (gap >= 1 && gap <= max_run)
+          for (int cy = y - gap; cy < y; ++cy)
+            out[static_cast<std::size_t>(cy) * words + (x >> 6)] |= 1ull << (x & 63);
+      }
+      for (uint64_t m = occ; m; m &= m - 1)
+      {
+        const int x = k * 64 + __builtin_ctzll(m);
+        last[static_cast<std::size_t>(x)] = y;
+        // A row run: the cells between this obstacle and the row's last one, all unknown.
+        const int gap = x - row_last - 1;
+        if (row_last >= 0 && gap >= 1 && gap <= max_run && allSet(un, row_last + 1, x - 1))
+          setBits(out + o, row_last + 1, x - 1);
         row_last = x;
-        col_last = y;
       }
-      else if (!thresholds_.isUnknown(v))
-      {
-        row_last = -1;
-        col_last = -1;
-      }
+      clean[k] = (clean[k] | occ) & ~fr[k];
     }
   }
 }
+}  // namespace detail
 
 std::vector<double> FrontierDetector::viewpointDistances(const std::vector<Frontier>& frontiers,
                                                          const std::vector<int>& nodes)
@@ -1076,7 +1109,12 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   if (std::any_of(frontiers.begin(), frontiers.end(), [](const Frontier& f) { return f.narrow && f.reachable; }))
     knownBox(known_lo, known_hi);
   if (params_.gain_closes_gaps)
-    closeWallGaps();
+  {
+    walled_.resize(static_cast<std::size_t>(words_) * g.height);
+    detail::closeWallGaps(free_.data(), unknown_.data(), g.width, g.height, words_,
+                          static_cast<int>(std::floor(params_.gain_wall_gap / g.resolution + 1e-9)), walled_.data(),
+                          column_last_, column_clean_);
+  }
   for (Frontier& f : frontiers)
   {
     f.information_gain = 0.0;

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
 #include <utility>
 
+#include "explorer_core/bit_rows.h"
 #include "explorer_frontiers/frontier_detector.h"
 #include "explorer_frontiers/frontier_pipeline.h"
 
@@ -550,6 +552,61 @@ TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
   // and along the far side of the wall, within the dilation, are closed.
   EXPECT_GT(door_closed, 0.5 * door_open);
   EXPECT_GT(door_closed, 3.0 * foot_closed);
+}
+
+TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
+{
+  // detail::closeWallGaps against the plain definition, on seeded random grids of rectangles
+  // (widths that are not multiples of 64, runs across word boundaries, both directions).
+  std::mt19937 rng(7);
+  const explorer_core::OccupancyThresholds th;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const int w = 1 + static_cast<int>(rng() % 200), h = 1 + static_cast<int>(rng() % 90);
+    const int max_run = static_cast<int>(rng() % 45);
+    OccupancyGrid g = makeGrid(w, h, kUnknown);
+    for (int r = 0; r < 30; ++r)
+    {
+      const int x0 = static_cast<int>(rng() % w), y0 = static_cast<int>(rng() % h);
+      const int x1 = std::min(w - 1, x0 + static_cast<int>(rng() % 50));
+      const int y1 = std::min(h - 1, y0 + static_cast<int>(rng() % 20));
+      const int8_t v[] = { kFree, kUnknown, kOccupied, 50 };
+      fillRect(g, x0, y0, x1, y1, v[rng() % 4]);
+    }
+    for (int k = 0; k < w * h / 10; ++k)  // single cells: dashed walls
+      g.data[rng() % g.data.size()] = rng() % 2 ? kOccupied : kUnknown;
+    // The definition: runs of 1..max_run unknown cells between two obstacle cells.
+    std::vector<uint8_t> expected(g.data.size(), 0);
+    auto scan = [&](int n, int len, auto cell) {
+      for (int i = 0; i < n; ++i)
+        for (int a = 0; a < len; ++a)
+        {
+          if (!th.isOccupied(g.data[cell(i, a)]))
+            continue;
+          int b = a + 1;
+          while (b < len && th.isUnknown(g.data[cell(i, b)]))
+            ++b;
+          if (b < len && th.isOccupied(g.data[cell(i, b)]) && b - a - 1 >= 1 && b - a - 1 <= max_run)
+            for (int c = a + 1; c < b; ++c)
+              expected[cell(i, c)] = 1;
+        }
+    };
+    scan(h, w, [&](int y, int x) { return static_cast<std::size_t>(y) * w + x; });
+    scan(w, h, [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; });
+    const int words = explorer_core::packedWords(w);
+    std::vector<uint64_t> fr(static_cast<std::size_t>(words) * h), un(fr.size()), out(fr.size(), ~0ull);
+    for (int y = 0; y < h; ++y)
+      explorer_core::packRow(g.data.data() + static_cast<std::size_t>(y) * w, w, th, &fr[y * words], &un[y * words],
+                             nullptr);
+    std::vector<int> last;
+    std::vector<uint64_t> clean;
+    detail::closeWallGaps(fr.data(), un.data(), w, h, words, max_run, out.data(), last, clean);
+    int wrong = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        wrong += ((out[y * words + (x >> 6)] >> (x & 63)) & 1) != expected[static_cast<std::size_t>(y) * w + x];
+    EXPECT_EQ(wrong, 0) << "trial " << trial << ": " << w << " x " << h << ", max_run " << max_run;
+  }
 }
 
 TEST(Reachability, ViewpointDistancesGoRoundWallsAndLeaveTheRobotsWavefront)

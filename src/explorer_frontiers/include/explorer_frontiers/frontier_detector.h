@@ -61,6 +61,15 @@ struct CellQueue
   std::size_t size{0};
   void grow();
 };
+/**
+ * Gaps in known walls, on packed rows (`words` 64-bit words a row, bit x of a row = column x):
+ * `out` gets the unknown cells of every run of 1..max_run unknown cells between two obstacle
+ * cells of one row or one column. An obstacle cell is neither free nor unknown (bits past `width`
+ * are neither). `last` and `clean` are scratch buffers, resized here. Cost: a few word operations a
+ * row plus work per obstacle cell.
+ */
+void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int height, int words, int max_run,
+                   uint64_t* out, std::vector<int>& last, std::vector<uint64_t>& clean);
 }  // namespace detail
 
 /**
@@ -233,8 +242,6 @@ private:
   bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;
   /// Inclusive bounding box of the known (free or occupied) cells; lo > hi when there is none.
   void knownBox(explorer_core::Cell& lo, explorer_core::Cell& hi) const;
-  /// walled_ := unknown runs of at most gain_wall_gap between two obstacle cells of a row or column.
-  void closeWallGaps();
   double frontierNormalYaw(const Frontier& f) const;
 
   FrontierParams params_;
@@ -261,7 +268,8 @@ private:
   std::vector<uint64_t> edge_;      ///< frontier cells (as frontier_) but inside the dilated obstacles
   std::vector<uint64_t> blind_;     ///< unknown cells inside the dilated obstacles (gain_closes_gaps)
   std::vector<uint64_t> walled_;    ///< scratch of computeGain(): unknown cells in short wall gaps
-  std::vector<int> column_last_;    ///< scratch of closeWallGaps(), per column
+  std::vector<int> column_last_;          ///< scratch of detail::closeWallGaps()
+  std::vector<uint64_t> column_clean_;    ///< scratch of detail::closeWallGaps()
   std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
   std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
   std::vector<uint64_t> unknown_h_;  ///< ring of 3 rows of unknown_ dilated by one cell horizontally

@@ -68,7 +68,8 @@ bool FrontierParams::validate(std::string* why) const
     s << "sensor_range " << sensor_range << " must be in (0, 100] m";
   if (s.str().empty() && (gain_rays < 1 || gain_rays > 10000))
     s << "gain_rays " << gain_rays << " must be in [1, 10000]";
-  finite_nonneg("gain_wall_gap", gain_wall_gap);
+  if (s.str().empty() && !(std::isfinite(gain_wall_gap) && gain_wall_gap >= 0.0 && gain_wall_gap <= 100.0))
+    s << "gain_wall_gap " << gain_wall_gap << " must be in [0, 100] m";
   Strategy st;
   if (s.str().empty() && !parseStrategy(strategy, st))
     s << "strategy '" << strategy << "' must be nearest, farthest, combined or tour";

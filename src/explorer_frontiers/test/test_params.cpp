@@ -138,6 +138,8 @@ TEST(Params, BadValuesRefusedWithNameAndValue)
       {[](FrontierParams& p) { p.max_frontier_extent = 0.0; }, "max_frontier_extent"},
       {[](FrontierParams& p) { p.min_frontier_length = -1.0; }, "min_frontier_length -1"},
       {[](FrontierParams& p) { p.gain_rays = 0; }, "gain_rays 0"},
+      {[](FrontierParams& p) { p.gain_wall_gap = -0.5; }, "gain_wall_gap -0.5"},
+      {[](FrontierParams& p) { p.gain_wall_gap = 1e12; }, "gain_wall_gap 1e+12"},
       {[](FrontierParams& p) { p.sensor_range = std::numeric_limits<double>::infinity(); }, "sensor_range"},
       {[](FrontierParams& p) { p.strategy = "random"; }, "strategy 'random'"},
       {[](FrontierParams& p) { p.w_gain = -0.1; }, "w_gain -0.1"},

@@ -24,9 +24,9 @@ viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the m
 # Information gain: unknown cells seen from the viewpoint by gain_rays rays up to sensor_range.
 sensor_range: 4.0            # [m]
 gain_rays: 90
-gain_closes_gaps: true       # unknown cells in the obstacle dilation, and unknown runs of at most
-gain_wall_gap: 2.0           # [m] between two obstacle cells of a row or column, stop the rays: an
-                             # unseen stretch of wall (behind a desk against it) does not let them out
+gain_closes_gaps: true       # unknown runs of at most gain_wall_gap between two obstacle cells of a
+gain_wall_gap: 2.0           # [m] row or column, nothing free beside them, stop the rays: an unseen
+                             # stretch of wall (behind a desk against it) does not let them out
 
 # Selection: nearest | farthest | combined (paper's comparison) | tour; combined cost =
 # w_dist * path [m] + w_orient * heading change [rad] - w_gain * gain [m^2] - w_size * length [m];

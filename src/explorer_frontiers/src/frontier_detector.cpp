@@ -99,8 +99,6 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
   uint64_t* __restrict co = clear_.data() + o;
   uint64_t* __restrict dout = dilated_.data() + o;
   uint64_t* __restrict eo = edge_.data() + o;
-  const uint64_t* __restrict un = unknown_.data() + o;
-  uint64_t* __restrict bo = blind_.data() + o;
   long count = 0;
   if (!collect)  // update(): the frontier count follows the rows that are redone
     for (int k = 0; k < words; ++k)
@@ -114,7 +112,6 @@ void FrontierDetector::maskRow(int y, const uint64_t* inflated, bool collect)
     eo[k] = near_unknown & infl;
     co[k] = f & ~infl;
     dout[k] = f & infl;
-    bo[k] = un[k] & infl;
   }
   // Border cells are never traversed: the wavefront's neighbours then need no bounds checks.
   if (y == 0 || y == h - 1)
@@ -499,7 +496,7 @@ bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
     words_ = explorer_core::packedWords(g.width);
     row_bits_ = row_bits;
     const std::size_t n = static_cast<std::size_t>(words_) * g.height;
-    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &edge_, &blind_, &visited_, &flood_})
+    for (auto* m : {&free_, &unknown_, &frontier_, &clear_, &dilated_, &edge_, &visited_, &flood_})
       m->assign(n, 0);
     dist_.resize(row_bits_ * g.height);  // left unwritten (see HugePageAllocator::construct)
     unknown_h_.assign(3 * static_cast<std::size_t>(words_), 0);
@@ -959,6 +956,18 @@ bool allSet(const uint64_t* row, int lo, int hi)
   return true;
 }
 
+/// Whether any of bits lo..hi (inclusive) of a packed row is set.
+bool anySet(const uint64_t* row, int lo, int hi)
+{
+  for (int k = lo >> 6; k <= hi >> 6; ++k)
+  {
+    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
+    if (row[k] & (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1))
+      return true;
+  }
+  return false;
+}
+
 /// Sets bits lo..hi (inclusive) of a packed row.
 void setBits(uint64_t* row, int lo, int hi)
 {
@@ -995,7 +1004,12 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
       {
         const int x = k * 64 + __builtin_ctzll(m);
         const int gap = y - last[static_cast<std::size_t>(x)] - 1;
-        if (gap >= 1 && gap <= max_run)
+        if (gap < 1 || gap > max_run)
+          continue;
+        bool beside_free = false;  // an opening seen from the side: not a wall
+        for (int cy = y - gap; cy < y && !beside_free; ++cy)
+          beside_free = anySet(free + static_cast<std::size_t>(cy) * words, std::max(0, x - 1), std::min(width - 1, x + 1));
+        if (!beside_free)
           for (int cy = y - gap; cy < y; ++cy)
             out[static_cast<std::size_t>(cy) * words + (x >> 6)] |= 1ull << (x & 63);
       }
@@ -1005,7 +1019,11 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
         last[static_cast<std::size_t>(x)] = y;
         // A row run: the cells between this obstacle and the row's last one, all unknown.
         const int gap = x - row_last - 1;
-        if (row_last >= 0 && gap >= 1 && gap <= max_run && allSet(un, row_last + 1, x - 1))
+        // Not when a free cell lies beside the run (above or below it): that is an opening seen
+        // from the side it opens onto (a 2 m gap between two wall ends), not a wall behind a block.
+        if (row_last >= 0 && gap >= 1 && gap <= max_run && allSet(un, row_last + 1, x - 1) &&
+            !(y > 0 && anySet(fr - words, row_last + 1, x - 1)) &&
+            !(y + 1 < height && anySet(fr + words, row_last + 1, x - 1)))
           setBits(out + o, row_last + 1, x - 1);
         row_last = x;
       }
@@ -1135,8 +1153,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
         if (!g.contains(cx, cy))
           break;  // the ray leaves the grid
         const int8_t v = data[g.index(cx, cy)];
-        if (thresholds_.isOccupied(v) ||
-            (closes_gaps && (test(blind_, bit(cx, cy)) || test(walled_, bit(cx, cy)))))
+        if (thresholds_.isOccupied(v) || (closes_gaps && test(walled_, bit(cx, cy))))
           break;
         if (thresholds_.isUnknown(v) && cx >= lo.x && cy >= lo.y && cx <= hi.x && cy <= hi.y)
         {

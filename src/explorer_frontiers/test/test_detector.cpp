@@ -544,13 +544,13 @@ TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
   // Without closing, the foot's rays run on through the unseen wall into the outside: more than
   // the shadow, the block and the gap behind it could ever show (10 x 10 + 30 x 20 cells).
   EXPECT_GT(foot_open, 700.0);
-  // Closed: the wall behind the block (a 1.5 m run between known wall cells) and the cells along
-  // known obstacles stop the rays; what is left is the shadow and the block's inside (146 cells
-  // against 956 when this was written).
-  EXPECT_LT(foot_closed, 0.25 * foot_open);
-  // The door keeps more than half of its gain (852 against 1362): only the cells along its jambs
-  // and along the far side of the wall, within the dilation, are closed.
-  EXPECT_GT(door_closed, 0.5 * door_open);
+  // Closed: the wall behind the block (a 1.5 m run between known wall cells, nothing free beside
+  // it) stops the rays; what is left is the shadow and the block's inside (352 cells against 956
+  // when this was written).
+  std::printf("[gain] foot %.0f -> %.0f, door %.0f -> %.0f cells\n", foot_open, foot_closed, door_open, door_closed);
+  EXPECT_LT(foot_closed, 0.5 * foot_open);
+  // The door keeps its gain: its row holds free cells, and nothing closes the space beyond it.
+  EXPECT_EQ(door_closed, door_open);
   EXPECT_GT(door_closed, 3.0 * foot_closed);
 }
 
@@ -575,7 +575,7 @@ TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
     }
     for (int k = 0; k < w * h / 10; ++k)  // single cells: dashed walls
       g.data[rng() % g.data.size()] = rng() % 2 ? kOccupied : kUnknown;
-    // The definition: runs of 1..max_run unknown cells between two obstacle cells.
+    // The definition: runs of 1..max_run unknown cells between two obstacle cells ...
     std::vector<uint8_t> expected(g.data.size(), 0);
     auto scan = [&](int n, int len, auto cell) {
       for (int i = 0; i < n; ++i)
@@ -586,7 +586,14 @@ TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
           int b = a + 1;
           while (b < len && th.isUnknown(g.data[cell(i, b)]))
             ++b;
-          if (b < len && th.isOccupied(g.data[cell(i, b)]) && b - a - 1 >= 1 && b - a - 1 <= max_run)
+          if (!(b < len && th.isOccupied(g.data[cell(i, b)]) && b - a - 1 >= 1 && b - a - 1 <= max_run))
+            continue;
+          // ... with no free cell beside the run (across it): an opening, not a wall.
+          bool beside_free = false;
+          for (int c = a + 1; c < b; ++c)
+            for (int j : { i - 1, i + 1 })
+              beside_free = beside_free || (j >= 0 && j < n && th.isFree(g.data[cell(j, c)]));
+          if (!beside_free)
             for (int c = a + 1; c < b; ++c)
               expected[cell(i, c)] = 1;
         }

@@ -112,7 +112,7 @@ struct LoopParams
   /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
   /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
   /// "Complete" means no frontier is left from which the robot could still see more. 0: off.
-  double min_frontier_gain{1.0};
+  double min_frontier_gain{0.5};
 
   bool validate(std::string* why) const;
 };

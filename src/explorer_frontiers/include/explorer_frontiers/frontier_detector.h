@@ -64,7 +64,9 @@ struct CellQueue
 /**
  * Gaps in known walls, on packed rows (`words` 64-bit words a row, bit x of a row = column x):
  * `out` gets the unknown cells of every run of 1..max_run unknown cells between two obstacle
- * cells of one row or one column. An obstacle cell is neither free nor unknown (bits past `width`
+ * cells of one row or one column that has no free cell beside it (in the rows above and below a
+ * row's run, the columns left and right of a column's run: an opening seen from the side it opens
+ * onto is not a wall). An obstacle cell is neither free nor unknown (bits past `width`
  * are neither). `last` and `clean` are scratch buffers, resized here. Cost: a few word operations a
  * row plus work per obstacle cell.
  */
@@ -141,9 +143,9 @@ const char* toString(ReachStatus s);
  *     enters dilated cells only from dilated cells.
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
  *     the distinct unknown cells that are not hidden behind an obstacle; for a narrow frontier,
- *     only those within the bounding box of the known cells. With gain_closes_gaps, the unknown
- *     cells inside the dilated obstacles, and unknown runs of at most gain_wall_gap between two
- *     obstacle cells of a row or column, stop the rays of the other frontiers as obstacles do.
+ *     only those within the bounding box of the known cells. With gain_closes_gaps, unknown runs
+ *     of at most gain_wall_gap between two obstacle cells of a row or column, with no free cell
+ *     beside them, stop the rays of the other frontiers as obstacles do.
  *
  * Cost: detection is one pass over the grid that packs each row 64 cells to a word
  * (explorer_core/bit_rows.h) and derives, a few word operations per 64 cells, the packed
@@ -266,7 +268,6 @@ private:
   std::vector<uint64_t> clear_;     ///< free, outside the dilated obstacles, not on the border
   std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
   std::vector<uint64_t> edge_;      ///< frontier cells (as frontier_) but inside the dilated obstacles
-  std::vector<uint64_t> blind_;     ///< unknown cells inside the dilated obstacles (gain_closes_gaps)
   std::vector<uint64_t> walled_;    ///< scratch of computeGain(): unknown cells in short wall gaps
   std::vector<int> column_last_;          ///< scratch of detail::closeWallGaps()
   std::vector<uint64_t> column_clean_;    ///< scratch of detail::closeWallGaps()

@@ -61,12 +61,11 @@ struct FrontierParams
   int gain_rays{90};
   /// Gaps in known walls stop the rays and do not count, so that a gain does not run on through an
   /// unseen stretch of wall into the unknown behind it (the outside of the building behind a desk
-  /// against its outer wall): unknown cells within the obstacle dilation (inflationRadius()) of a
-  /// known obstacle (a gap the robot could not pass: a wall seen in dashes at a grazing angle), and
-  /// unknown runs of at most gain_wall_gap between two known obstacle cells of one grid row or
-  /// column (a straight wall hidden behind a block). Narrow frontiers (doors that the dilation
-  /// nearly closes) keep their rays: their gain is bounded by the known extent instead. false: only
-  /// known obstacles stop the rays.
+  /// against its outer wall): unknown runs of at most gain_wall_gap between two known obstacle
+  /// cells of one grid row or column with no free cell beside them (a straight wall hidden behind
+  /// a block; an opening between two wall ends, seen from the side it opens onto, has free cells
+  /// beside it and stays open). Narrow frontiers keep their rays: their gain is bounded by the
+  /// known extent instead. false: only known obstacles stop the rays.
   bool gain_closes_gaps{true};
   double gain_wall_gap{2.0};  ///< [m]
 

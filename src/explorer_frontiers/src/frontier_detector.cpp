@@ -1008,7 +1008,8 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
           continue;
         bool beside_free = false;  // an opening seen from the side: not a wall
         for (int cy = y - gap; cy < y && !beside_free; ++cy)
-          beside_free = anySet(free + static_cast<std::size_t>(cy) * words, std::max(0, x - 1), std::min(width - 1, x + 1));
+          beside_free =
+              anySet(free + static_cast<std::size_t>(cy) * words, std::max(0, x - 1), std::min(width - 1, x + 1));
         if (!beside_free)
           for (int cy = y - gap; cy < y; ++cy)
             out[static_cast<std::size_t>(cy) * words + (x >> 6)] |= 1ull << (x & 63);

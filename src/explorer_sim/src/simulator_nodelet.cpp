@@ -105,7 +105,9 @@ private:
       NODELET_WARN("sim: speed_factor %.2f but /use_sim_time is false: other nodes will run on wall time",
                    params_.speed_factor);
 
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueue);
+    // /clock goes out at clock_rate x speed_factor (500 Hz at speed 5): 10 messages are 20 ms, which
+    // a busy machine can stall a subscriber's connection for (the rate rostest then lost 3 of 400).
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>(params_.odom_topic, kQueue);
     truth_pub_ = nh.advertise<nav_msgs::Odometry>(params_.ground_truth_topic, kQueue);
     scan_pub_ = nh.advertise<sensor_msgs::LaserScan>(params_.scan_topic, kQueue);

@@ -697,6 +697,8 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts, std::si
   const std::ptrdiff_t rb = static_cast<std::ptrdiff_t>(row_bits_);
   const std::ptrdiff_t off[8] = {1, -1, rb, -rb, rb + 1, rb - 1, -rb + 1, -rb - 1};
   const uint32_t step[8] = {kStraight, kStraight, kStraight, kStraight, kDiagonal, kDiagonal, kDiagonal, kDiagonal};
+  // The straight steps (indices into off) beside each diagonal one.
+  const int side_x[4] = {0, 1, 0, 1}, side_y[4] = {2, 2, 3, 3};
   // Dial's bucket queue: edge costs are at most kDiagonal, so kDiagonal + 1 buckets in a ring hold
   // every pending distance.
   constexpr std::size_t kBuckets = kDiagonal + 1;
@@ -744,9 +746,16 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts, std::si
       // Every queued cell is clear or dilated free (the start is one or the other), so "not clear"
       // is "dilated": one mask fewer to read per cell.
       const bool from_dilated = !has(clear, u);
+      auto passable = [&](std::size_t c) { return has(clear, c) || (from_dilated && has(dilated, c)); };
       for (int j = 0; j < 8; ++j)
       {
         const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[j]);
+        // A diagonal step needs both cells beside it, as the planner's grid guide does
+        // (explorer_core::shortestGridPath): a pinch that only a corner-cutting step passes is no
+        // way through for the planner, whose goals there would fail until blacklisted.
+        if (j >= 4 && !(passable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[side_y[j - 4]])) &&
+                        passable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[side_x[j - 4]]))))
+          continue;
         const uint32_t nd = d + step[j];
         if (has(visited, v))
         {
@@ -758,7 +767,7 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts, std::si
           }
           continue;
         }
-        if (!has(clear, v) && !(from_dilated && has(dilated, v)))
+        if (!passable(v))
           continue;
         visited[v >> 6] |= 1ull << (v & 63);
         dist[v] = nd;
@@ -943,16 +952,19 @@ namespace detail
 {
 namespace
 {
+/// The bits of word k of a packed row that lie in lo..hi (inclusive); k in [lo >> 6, hi >> 6].
+uint64_t rangeMask(int k, int lo, int hi)
+{
+  const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
+  return (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1);
+}
+
 /// Whether bits lo..hi (inclusive) of a packed row are all set.
 bool allSet(const uint64_t* row, int lo, int hi)
 {
   for (int k = lo >> 6; k <= hi >> 6; ++k)
-  {
-    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
-    const uint64_t m = (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1);
-    if ((row[k] & m) != m)
+    if ((row[k] & rangeMask(k, lo, hi)) != rangeMask(k, lo, hi))
       return false;
-  }
   return true;
 }
 
@@ -960,11 +972,8 @@ bool allSet(const uint64_t* row, int lo, int hi)
 bool anySet(const uint64_t* row, int lo, int hi)
 {
   for (int k = lo >> 6; k <= hi >> 6; ++k)
-  {
-    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
-    if (row[k] & (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1))
+    if (row[k] & rangeMask(k, lo, hi))
       return true;
-  }
   return false;
 }
 
@@ -972,10 +981,7 @@ bool anySet(const uint64_t* row, int lo, int hi)
 void setBits(uint64_t* row, int lo, int hi)
 {
   for (int k = lo >> 6; k <= hi >> 6; ++k)
-  {
-    const int a = std::max(lo, k * 64) - k * 64, b = std::min(hi, k * 64 + 63) - k * 64;
-    row[k] |= (b == 63 ? ~0ull : (1ull << (b + 1)) - 1) & ~((1ull << a) - 1);
-  }
+    row[k] |= rangeMask(k, lo, hi);
 }
 }  // namespace
 
@@ -1127,7 +1133,11 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
   Cell known_lo{0, 0}, known_hi{g.width - 1, g.height - 1};
   if (std::any_of(frontiers.begin(), frontiers.end(), [](const Frontier& f) { return f.narrow && f.reachable; }))
     knownBox(known_lo, known_hi);
-  if (params_.gain_closes_gaps)
+  // Only the gain of a reachable frontier that is not narrow stops at wall gaps.
+  const bool any_closing =
+      params_.gain_closes_gaps &&
+      std::any_of(frontiers.begin(), frontiers.end(), [](const Frontier& f) { return f.reachable && !f.narrow; });
+  if (any_closing)
   {
     walled_.resize(static_cast<std::size_t>(words_) * g.height);
     detail::closeWallGaps(free_.data(), unknown_.data(), g.width, g.height, words_,
@@ -1143,7 +1153,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
     const Cell o = f.viewpoint_cell;
     const Cell lo = f.narrow ? known_lo : Cell{0, 0};
     const Cell hi = f.narrow ? known_hi : Cell{g.width - 1, g.height - 1};
-    const bool closes_gaps = params_.gain_closes_gaps && !f.narrow;
+    const bool closes_gaps = any_closing && !f.narrow;
     std::size_t count = 0;
     std::size_t i = 0;
     for (const std::size_t end : gain_ray_end_)

@@ -425,6 +425,123 @@ TEST(Reachability, ARobotInADoorClosedByTheDilationReachesBothRooms)
     EXPECT_EQ(f.reachable, f.centroid_x < 3.0) << "frontier at x " << f.centroid_x;
 }
 
+TEST(Reachability, ADiagonalPinchIsNoWayThroughAsForThePlannersGuide)
+{
+  // A wall of single cells along the diagonal, dilated by less than a cell: free cells on its two
+  // sides touch only at corners. A diagonal step between them would cut the wall's corners, which
+  // the planner's grid guide (explorer_core::shortestGridPath) never does, so the frontier on the
+  // far side is unreachable (it used to be reachable and its goals failed until blacklisted).
+  OccupancyGrid g = makeGrid(40, 40, kFree);
+  for (int x = 0; x < 40; ++x)
+    g.at(x, x) = kOccupied;
+  fillRect(g, 3, 30, 8, 32, kUnknown);  // above the diagonal
+  fillRect(g, 30, 3, 32, 8, kUnknown);  // below it
+  FrontierParams p = smallRobot();
+  p.robot_radius = 0.02;
+  p.inflation_margin = 0.0;
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  const Pose2D robot = at(g, 25, 15);  // below the diagonal
+  ASSERT_TRUE(d.isClear(Cell{25, 15}));
+  ASSERT_EQ(d.computeReachability(robot, fs, err), ReachStatus::kOk) << err;
+  bool below = false, above = false;
+  for (const Frontier& f : fs)
+  {
+    const bool is_below = f.centroid_y < f.centroid_x;
+    EXPECT_EQ(f.reachable, is_below) << "frontier at (" << f.centroid_x << ", " << f.centroid_y << ")";
+    (is_below ? below : above) = true;
+  }
+  EXPECT_TRUE(below && above);
+  EXPECT_LT(d.pathDistance(Cell{15, 25}), 0.0);
+  EXPECT_GT(d.pathDistance(Cell{20, 10}), 0.0);
+}
+
+TEST(Reachability, TheWavefrontReachesExactlyTheCellsAFourConnectedFillDoes)
+{
+  // Diagonal steps need both cells beside them, so what the wavefront reaches is what a
+  // 4-connected flood fill over the clear cells reaches from the same start cells (every clear
+  // cell under the footprint). Seeded random clutter, a Kobuki on a 5 cm grid.
+  std::mt19937 rng(11);
+  FrontierParams p;
+  p.min_frontier_length = 0.0;
+  p.max_frontier_extent = 100.0;
+  int compared = 0, pinched = 0;
+  for (int trial = 0; trial < 30; ++trial)
+  {
+    const int w = 80, h = 70;
+    OccupancyGrid g = makeGrid(w, h, kFree, 0.05);
+    std::uniform_int_distribution<int> ux(0, w - 1), uy(0, h - 1), len(1, 12);
+    for (int k = 0; k < 25; ++k)
+    {
+      const int x = ux(rng), y = uy(rng);
+      if (rng() % 2)
+        fillRect(g, x, y, std::min(w - 1, x + len(rng)), y, kOccupied);
+      else
+        fillRect(g, x, y, x, std::min(h - 1, y + len(rng)), kOccupied);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int x = ux(rng), y = uy(rng);
+      fillRect(g, x, y, std::min(w - 1, x + 4), std::min(h - 1, y + 4), kUnknown);
+    }
+    FrontierDetector d(p);
+    std::vector<Frontier> fs;
+    std::string err;
+    ASSERT_TRUE(d.detect(g, fs, err)) << err;
+    Cell rc{-1, -1};
+    for (int tries = 0; tries < 200 && rc.x < 0; ++tries)
+    {
+      const Cell c{ux(rng), uy(rng)};
+      if (d.isClear(c))
+        rc = c;
+    }
+    if (rc.x < 0)
+      continue;
+    ASSERT_EQ(d.computeReachability(at(g, rc.x, rc.y), fs, err), ReachStatus::kOk) << err;
+    // The reference: the detector's start cells, then a fill over clear cells with 4 or 8 neighbours.
+    const int r = static_cast<int>(std::ceil(p.robot_radius / 0.05));
+    auto fill = [&](int neighbours) {
+      std::vector<uint8_t> seen(static_cast<std::size_t>(w) * h, 0);
+      std::vector<Cell> stack;
+      auto visit = [&](const Cell& c) {
+        if (g.geometry.contains(c) && d.isClear(c) && !seen[g.geometry.index(c)])
+        {
+          seen[g.geometry.index(c)] = 1;
+          stack.push_back(c);
+        }
+      };
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (dx * dx + dy * dy <= r * r)
+            visit(Cell{rc.x + dx, rc.y + dy});
+      while (!stack.empty())
+      {
+        const Cell c = stack.back();
+        stack.pop_back();
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if ((dx != 0) != (dy != 0) || (neighbours == 8 && dx != 0 && dy != 0))
+              visit(Cell{c.x + dx, c.y + dy});
+      }
+      return seen;
+    };
+    const std::vector<uint8_t> four = fill(4), eight = fill(8);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+      {
+        const std::size_t i = g.geometry.index(Cell{x, y});
+        ASSERT_EQ(d.pathDistance(Cell{x, y}) >= 0.0, four[i] != 0)
+            << "trial " << trial << ", cell (" << x << ", " << y << "), robot in (" << rc.x << ", " << rc.y << ")";
+        pinched += eight[i] && !four[i];  // reached only through a corner
+      }
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
+  EXPECT_GT(pinched, 0);  // the clutter does make pockets behind corner pinches
+}
+
 TEST(BadInput, ClearErrorsOrEmptyResultsNeverACrash)
 {
   FrontierParams p = smallRobot();

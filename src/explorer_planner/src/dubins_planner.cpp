@@ -880,7 +880,14 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   narrow.safety_margin = params_.narrow_safety_margin;
   PlanResult second = planWith(req, narrow);
   if (second.status != PlanStatus::kSuccess)
-    return first;  // the full-margin result says more (and its partial path keeps the margin)
+  {
+    // The full-margin result says more (and its partial path keeps the margin); the message says
+    // that the narrow margin was tried too.
+    first.stats.planning_time += second.stats.planning_time;
+    if (!detour)
+      first.message += " (keeping narrow_safety_margin: " + second.message + ")";
+    return first;
+  }
   if (detour && !(ratio * second.stats.final_length < first.stats.final_length))
   {
     first.stats.planning_time += second.stats.planning_time;
@@ -1041,11 +1048,26 @@ PlanResult DubinsPlanner::planWith(const PlanRequest& req, const PlannerParams& 
   for (int k = 0; k < P.start_headings; ++k)
     roots.push_back(
         Pose2D{start.x, start.y, explorer_core::normalizeAngle(start.yaw + 2.0 * M_PI * k / P.start_headings)});
+  // The grid search of the guide also tells whether there is a way at all: when the goal's cell
+  // cannot be reached from the start's over valid cells (8 neighbours, no corner cutting: the
+  // frontier wavefront's rule), no path keeps this clearance, and RRT* would spend its whole budget
+  // (seconds, with the tree spread over the building) finding that out.
+  const auto grid_path =
+      explorer_core::shortestGridPath(g, passable, g.worldToCell(start.x, start.y), g.worldToCell(goal.x, goal.y));
+  if (grid_path.empty())
+  {
+    std::ostringstream s;
+    s.precision(3);
+    s << "no way to the goal " << fmtPose(goal) << " keeps " << P.clearance()
+      << " m of clearance: on the map's grid its cell is cut off from the start's";
+    result.status = PlanStatus::kNoSolution;
+    result.message = result.goal_moved ? result.message + "; " + s.str() : "planner: " + s.str();
+    result.stats.planning_time = elapsed();
+    return result;
+  }
   std::shared_ptr<const std::vector<Pose2D>> guide, chain;
   if (P.guide_bias > 0.0)
   {
-    const auto grid_path =
-        explorer_core::shortestGridPath(g, passable, g.worldToCell(start.x, start.y), g.worldToCell(goal.x, goal.y));
     guide = std::make_shared<const std::vector<Pose2D>>(guidePoses(g, grid_path));
     chain = std::make_shared<const std::vector<Pose2D>>(
         guideChain(tool, rule, step, P.range, roots,

@@ -767,6 +767,65 @@ TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
   EXPECT_DOUBLE_EQ(r.safety_margin, wide.params().safety_margin);
 }
 
+TEST(DubinsPlanner, AGoalCutOffOnTheGridFailsWithoutRunningRrtStar)
+{
+  // The door of ANarrowDoorIsPassedWithTheNarrowMarginOnly: closed to the full margin on the grid,
+  // so the full-margin try ends before RRT* runs (it used to spend all 5000 iterations, seconds
+  // with the tree spread over a building), and the narrow try passes it.
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.9, 0.0, 4.1, 2.75);
+  fillRect(grid, 3.9, 3.25, 4.1, 6.0);
+  PlanRequest req;
+  req.start = {2.0, 3.0, 0.0};
+  req.goal = {6.0, 3.0, 0.0};
+  req.use_goal_heading = false;
+  PlannerParams p = testParams(1);
+  p.max_iterations = 5000;
+  p.guide_bias = 0.0;  // the grid check does not depend on the guide
+  PlannerParams strict = p;
+  strict.narrow_safety_margin = strict.safety_margin;
+  DubinsPlanner full(strict);
+  full.setMap(grid);
+  const PlanResult closed = full.plan(req);
+  EXPECT_EQ(closed.status, PlanStatus::kNoSolution);
+  EXPECT_EQ(closed.stats.iterations, 0u);
+  EXPECT_TRUE(closed.path.empty());
+  EXPECT_NE(closed.message.find("0.277 m of clearance"), std::string::npos) << closed.message;
+  EXPECT_NE(closed.message.find("cut off"), std::string::npos) << closed.message;
+
+  // The door walled up: no margin gets through, and the message says both were tried.
+  fillRect(grid, 3.9, 2.7, 4.1, 3.3);
+  DubinsPlanner both(p);
+  both.setMap(grid);
+  const PlanResult walled = both.plan(req);
+  EXPECT_EQ(walled.status, PlanStatus::kNoSolution);
+  EXPECT_EQ(walled.stats.iterations, 0u);
+  EXPECT_NE(walled.message.find("keeping narrow_safety_margin"), std::string::npos) << walled.message;
+  EXPECT_NE(walled.message.find("0.217 m of clearance"), std::string::npos) << walled.message;
+
+  // A goal that is reachable only with corner cutting on the grid is cut off too: the rule of
+  // explorer_core::shortestGridPath, which the frontier wavefront shares. Two free cells that touch
+  // only at a corner, in a map of obstacles, for an almost point robot.
+  OccupancyGrid pinch = emptyGrid(1.0, 1.0, 0.05, explorer_core::kOccupied);
+  fillRect(pinch, 0.2, 0.2, 0.5, 0.5, explorer_core::kFree);
+  fillRect(pinch, 0.51, 0.51, 0.8, 0.8, explorer_core::kFree);  // cell (10, 10) touches (9, 9) at a corner
+  PlannerParams point = p;
+  point.robot_radius = 0.01;
+  point.safety_margin = 0.0;
+  point.narrow_safety_margin = 0.0;
+  point.turning_radius = 0.01;
+  DubinsPlanner corner(point);
+  corner.setMap(pinch);
+  PlanRequest diag;
+  diag.start = {0.325, 0.325, M_PI / 4};
+  diag.goal = {0.675, 0.675, M_PI / 4};
+  diag.use_goal_heading = false;
+  const PlanResult r = corner.plan(diag);
+  EXPECT_EQ(r.status, PlanStatus::kNoSolution) << r.message;
+  EXPECT_EQ(r.stats.iterations, 0u);
+}
+
 TEST(DubinsPlanner, ANarrowDoorBesideTheRobotBeatsALongDetour)
 {
   // A wall across the room: a door 0.5 m wide right between start and goal, and a wide gap at

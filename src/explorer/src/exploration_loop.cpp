@@ -341,6 +341,7 @@ LoopCommand ExplorationLoop::failGoal(const LoopInputs& in, Outcome why, LoopCom
     state_ = LoopState::kSelecting;
     return cmd;
   }
+  cmd.why = std::string("the last goal was given up: ") + toString(why);
   return selectGoal(in, cmd);
 }
 
@@ -369,6 +370,13 @@ bool ExplorationLoop::progressed(const LoopInputs& in)
     {
       gained = progress_area_ >= 0.0;
       progress_area_ = in.known_area;
+      // The map grew: a shuttle between places it knows already has ended, and a place chosen
+      // again now is a fresh approach. Otherwise the robot that comes back from across the
+      // building to a frontier it once stood near makes no progress until it is closer than it
+      // ever was, and a return longer than progress_timeout is driven (coarse_rooms: 10 m at
+      // 0.3 m/s) gives up a good goal just before it arrives.
+      if (gained)
+        visited_.clear();
     }
     else if (in.known_area < progress_area_)
       progress_area_ = in.known_area;  // a smaller map (reset, new origin): measure from there
@@ -429,6 +437,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
                        blacklist_.end());
       rememberBestDistance();
       goal_.reset();
+      cmd.why = "the last goal was reached";
       return selectGoal(in, cmd);
     }
     case GoalStatus::kPlanFailed:
@@ -482,6 +491,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
       rememberBestDistance();
       goal_.reset();
       cmd.cancel_goal = true;
+      cmd.why = "the last goal's frontier was explored or moved";
       return selectGoal(in, cmd);
     }
     for (const auto& f : fs)
@@ -509,6 +519,10 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
       switched_from_.push_back(SwitchedFrom{*goal_, in.now + params_.switch_back_block});
       rememberBestDistance();
       // Replaced, not cancelled: the robot keeps driving until the new path is there.
+      std::ostringstream why;
+      why.precision(2);
+      why << std::fixed << "a frontier of cost " << best->cost << " against the last goal's " << goal_cost_;
+      cmd.why = why.str();
       goal_.reset();
       return selectGoal(in, cmd);
     }

@@ -480,7 +480,7 @@ private:
                       in.known_area, in.pose ? in.pose->x : NAN, in.pose ? in.pose->y : NAN);
       if (return_to_start_ && loop_->state() == LoopState::kComplete)
       {
-        sendGoal(start_pose_);
+        sendGoal(start_pose_, "exploration complete: back to the start");
         returning_ = true;
         return;
       }
@@ -522,7 +522,7 @@ private:
         NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist");
     }
     if (cmd.send_goal)
-      sendGoal(*cmd.send_goal);
+      sendGoal(*cmd.send_goal, cmd.why);
     else if (cmd.cancel_goal && goal_active_)
     {
       move_base_->cancelGoal();
@@ -530,7 +530,8 @@ private:
     }
   }
 
-  void sendGoal(const explorer_core::Pose2D& goal)
+  /// `why`: what the goal replaces, for the log (empty: nothing to say).
+  void sendGoal(const explorer_core::Pose2D& goal, const std::string& why)
   {
     move_base_msgs::MoveBaseGoal g;
     g.target_pose.header.frame_id = map_frame_;
@@ -554,11 +555,12 @@ private:
       for (const auto& f : *frontiers_)
         if (std::hypot(f.viewpoint.x - goal.x, f.viewpoint.y - goal.y) < 1e-6)
           chosen = &f;
+    const std::string after = why.empty() ? std::string() : " (" + why + ")";
     if (chosen)
-      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad): gain %.2f m2, path %.2f m, cost %.2f", goal.x, goal.y,
-                   goal.yaw, chosen->gain_area, chosen->path_distance, chosen->cost);
+      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad): gain %.2f m2, path %.2f m, cost %.2f%s", goal.x, goal.y,
+                   goal.yaw, chosen->gain_area, chosen->path_distance, chosen->cost, after.c_str());
     else
-      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)", goal.x, goal.y, goal.yaw);
+      NODELET_INFO("explorer: goal (%.2f, %.2f, %.2f rad)%s", goal.x, goal.y, goal.yaw, after.c_str());
   }
 
   void complete()

@@ -70,6 +70,7 @@ TEST(ExplorationLoop, SuccessClearsTheBlacklistNearbyAndTakesTheNextFrontier)
   EXPECT_DOUBLE_EQ(cmd.clear_blacklist_near->x, 3.0);
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(cmd.why, "the last goal was reached");
   EXPECT_EQ(loop.goalsSent(), 2u);
 }
 
@@ -83,6 +84,7 @@ TEST(ExplorationLoop, PlanningFailureBlacklistsTheGoalAndSelectsAnother)
   EXPECT_DOUBLE_EQ(cmd.blacklist[0].x, 3.0);
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(cmd.why, "the last goal was given up: planner_failed");
   EXPECT_EQ(loop.failures(), 1u);
   EXPECT_EQ(loop.lastFailure(), Outcome::kPlannerFailed);
   EXPECT_EQ(loop.activeBlacklist(1.0), 1u);
@@ -289,6 +291,7 @@ TEST(ExplorationLoop, VanishedFrontierMeansANewGoalWithoutBlame)
   EXPECT_TRUE(cmd.blacklist.empty());
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_EQ(cmd.why, "the last goal's frontier was explored or moved");
   EXPECT_EQ(loop.failures(), 0u);
 }
 
@@ -307,6 +310,7 @@ TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
   const auto cmd = loop.step(ready(6.0, {much_better, kA}, GoalStatus::kActive, Pose2D{1.0, 0, 0}));
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, -0.5);
+  EXPECT_EQ(cmd.why, "a frontier of cost 0.50 against the last goal's 3.00");
   EXPECT_EQ(loop.switches(), 1u);
   // And not straight back within the interval, even if A looks much better again.
   const FrontierGoal a_better{Pose2D{3, 0, 0}, -5.0};
@@ -606,6 +610,37 @@ TEST(ExplorationLoop, ComingBackToAPlaceIsNoProgress)
   }
   ASSERT_EQ(cmd.blacklist.size(), 1u);
   EXPECT_NEAR(t, 14.5, 0.6);
+}
+
+TEST(ExplorationLoop, ComingBackToAPlaceAfterTheMapGrewIsAFreshApproach)
+{
+  // ComingBackToAPlaceIsNoProgress, but the map grows after the robot left the place: the return
+  // counts from where the robot is when it takes the place again, so a long drive back is progress.
+  LoopParams p = testParams();
+  p.progress_timeout = 10.0;
+  p.min_switch_interval = 0.0;
+  ExplorationLoop loop{p};
+  const FrontierGoal far{Pose2D{6, 0, 0}, 6.0};
+  const FrontierGoal behind{Pose2D{-20, 0, 0}, 20.0};
+  auto at = [&](double t, std::vector<FrontierGoal> fs, double x, double area) {
+    LoopInputs in = ready(t, std::move(fs), GoalStatus::kActive, Pose2D{x, 0, 0});
+    in.known_area = area;
+    return in;
+  };
+  loop.step(at(0.0, {far, behind}, 0.0, 10.0));
+  loop.step(at(4.0, {far, behind}, 4.0, 10.0));                         // 2 m from it ...
+  ASSERT_TRUE(loop.step(at(5.0, {behind}, 4.0, 10.0)).send_goal);      // ... it vanishes: the other one
+  ASSERT_TRUE(loop.step(at(6.0, {behind}, -10.0, 20.0)).send_goal == std::nullopt);  // the map grows
+  // Far from it now (16 m), it is the best again: approaching it from there is progress, for as
+  // long as the drive takes (0.5 m per step, beyond progress_timeout).
+  ASSERT_TRUE(loop.step(at(7.0, {far}, -10.0, 20.0)).send_goal);
+  double x = -10.0;
+  for (double t = 7.5; t <= 30.0; t += 0.5)
+  {
+    x += 0.25;
+    const LoopCommand cmd = loop.step(at(t, {far}, x, 20.0));
+    ASSERT_TRUE(cmd.blacklist.empty()) << "given up at t = " << t << ", x = " << x;
+  }
 }
 
 TEST(ExplorationLoop, StallsAreRecoveredThenEndTheExplorationAsStalled)

@@ -172,6 +172,9 @@ struct LoopInputs
 struct LoopCommand
 {
   std::optional<explorer_core::Pose2D> send_goal;  ///< replaces any current goal
+  /// Why send_goal replaces the previous goal, for the log ("the last goal was reached", ...);
+  /// empty for the first goal and after a pause or an escape move.
+  std::string why;
   bool cancel_goal{false};
   /// Goals to exclude from selection (viewpoint, radius and duration from the params).
   std::vector<explorer_core::Pose2D> blacklist;

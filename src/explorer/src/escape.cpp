@@ -77,4 +77,51 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
   return path;
 }
 
+std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
+                                               const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
+                                               const explorer_core::Pose2D& robot, double clearance,
+                                               double max_distance, double join, double min_gain)
+{
+  auto dist = [](const explorer_core::Pose2D& a, const explorer_core::Pose2D& b) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+  };
+  if (distance_field.type() != CV_32F || distance_field.rows != g.height || distance_field.cols != g.width ||
+      !explorer_core::isFinite(robot) || trajectory.empty() || !(dist(trajectory.back(), robot) <= join))
+    return {};
+  std::vector<explorer_core::Pose2D> path{robot};
+  const double now = clearanceAt(distance_field, g, robot.x, robot.y);
+  std::size_t best = 0;  // index in path of the pose with the most clearance
+  double best_clearance = now, walked = 0.0;
+  bool arrived = false;
+  for (auto it = trajectory.rbegin(); it != trajectory.rend() && !arrived; ++it)
+  {
+    if (!explorer_core::isFinite(*it))
+      break;
+    const double step = dist(*it, path.back());
+    if (step < 1e-3)
+      continue;
+    if (walked + step > max_distance)
+      break;
+    walked += step;
+    path.push_back(*it);
+    const double c = clearanceAt(distance_field, g, it->x, it->y);
+    if (c > best_clearance)
+    {
+      best_clearance = c;
+      best = path.size() - 1;
+    }
+    arrived = c >= clearance;
+  }
+  if (!arrived)
+  {
+    if (best == 0 || best_clearance - now < min_gain)
+      return {};
+    path.resize(best + 1);
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    path[i].yaw = std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
+  path.back().yaw = path[path.size() - 2].yaw;
+  return path;
+}
+
 }  // namespace explorer

@@ -434,7 +434,7 @@ private:
       if (in.now - escape_pending_at_ < kCancelSettle)
         return;
       escape_pending_ = false;
-      if (in.pose && startRecovery(*in.pose))
+      if (in.pose && startRecovery(*in.pose, escape_retrace_first_))
         return;
     }
     if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && !loop_->timeUp(in.now) &&
@@ -456,6 +456,7 @@ private:
     apply(cmd);
     if (cmd.escape && !cmd.finished && recovery_enabled_)
     {
+      escape_retrace_first_ = cmd.escape_for_unreachable;
       // After the planner has stopped the cancelled goal (its empty path must not arrive after
       // the escape path and cancel it).
       escape_pending_ = true;
@@ -672,27 +673,56 @@ private:
     return no_solution_streak_ >= 2;
   }
 
-  bool startRecovery(const explorer_core::Pose2D& pose)
+  /// `retrace_first`: the way the robot came before a straight move (for frontiers that are all
+  /// unreachable from where it stands).
+  bool startRecovery(const explorer_core::Pose2D& pose, bool retrace_first = false)
   {
     if (!have_map_)
       return false;
     const cv::Mat field = explorer_core::distanceField(explorer_core::obstacleMask(map_, thresholds_),
                                                        map_.geometry.resolution);
-    // A short move first; when none gains clearance (a pocket), a longer one.
-    auto move = planEscape(field, map_.geometry, pose, robot_radius_, 0.3);
-    if (!move)
-      move = planEscape(field, map_.geometry, pose, robot_radius_, 0.6);
-    if (!move)
+    std::vector<explorer_core::Pose2D> path;
+    // A short straight move first; when none gains clearance (a pocket), a longer one.
+    auto straight = [&] {
+      auto move = planEscape(field, map_.geometry, pose, robot_radius_, 0.3);
+      if (!move)
+        move = planEscape(field, map_.geometry, pose, robot_radius_, 0.6);
+      if (!move)
+        return false;
+      NODELET_WARN("explorer: recovering at (%.2f, %.2f): %.2f m towards %.2f rad (+%.2f m clearance)", pose.x,
+                   pose.y, move->distance, move->direction, move->clearance_gain);
+      path = escapePath(pose, *move);
+      return true;
+    };
+    // The way the robot came in, driven back (its recorded poses of the last few metres).
+    auto retrace = [&] {
+      constexpr std::size_t kRecent = 100;
+      constexpr double kRetraceClearance = 0.10;  // [m] beyond robot_radius: the planner's usual margin
+      const auto& samples = report_.path();
+      std::vector<explorer_core::Pose2D> trail;
+      for (std::size_t i = samples.size() > kRecent ? samples.size() - kRecent : 0; i < samples.size(); ++i)
+        trail.push_back(samples[i].pose);
+      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance);
+      if (path.empty())
+        return false;
+      NODELET_WARN("explorer: recovering at (%.2f, %.2f): back the way it came, %zu poses to (%.2f, %.2f)", pose.x,
+                   pose.y, path.size(), path.back().x, path.back().y);
+      return true;
+    };
+    // Nothing reachable from here, although the robot got here: where it came from is where the
+    // frontiers were reachable. Otherwise a straight move is shorter, and the way back is for a
+    // funnel that narrows both ways.
+    const bool moved = retrace_first ? (retrace() || straight()) : (straight() || retrace());
+    if (!moved)
     {
-      NODELET_WARN("explorer: stuck at (%.2f, %.2f) and no escape move gains clearance", pose.x, pose.y);
+      NODELET_WARN("explorer: stuck at (%.2f, %.2f): neither an escape move nor the way it came gains clearance",
+                   pose.x, pose.y);
       return false;
     }
-    NODELET_WARN("explorer: recovering at (%.2f, %.2f): %.2f m towards %.2f rad (+%.2f m clearance)", pose.x, pose.y,
-                 move->distance, move->direction, move->clearance_gain);
     // The move goes out as a path to the controller, the robot's one source of cmd_vel: its
     // collision check applies, and nothing else commands the robot meanwhile.
     escape_stamp_ = ros::Time::now() + ros::Duration(0, 1);
-    escape_pub_.publish(explorer_ros::toRos(escapePath(pose, *move), map_frame_, escape_stamp_));
+    escape_pub_.publish(explorer_ros::toRos(path, map_frame_, escape_stamp_));
     recovery_started_at_ = now();
     recovery_ = true;
     recovery_timer_.start();
@@ -844,6 +874,7 @@ private:
   explorer_core::Pose2D no_solution_at_;  ///< where the last of them failed
   unsigned recoveries_{0};
   double recovery_started_at_{0.0};
+  bool escape_retrace_first_{false};  ///< the pending escape is for unreachable frontiers
 };
 
 }  // namespace explorer

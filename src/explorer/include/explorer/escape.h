@@ -1,5 +1,6 @@
 // Getting out of a tight spot: a short straight move that increases the clearance from obstacles,
-// for a robot stopped too close to them (the planner and controller both refuse to move it).
+// for a robot stopped too close to them (the planner and controller both refuse to move it), or
+// the way it came, driven back.
 // ROS-free.
 #pragma once
 
@@ -45,5 +46,24 @@ std::optional<EscapeMove> planEscape(const cv::Mat& distance_field, const explor
  */
 std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot, const EscapeMove& move,
                                               double spacing = 0.05);
+
+/**
+ * The way the robot came, driven back: for a robot in a funnel that no straight move gets out of
+ * (planEscape finds none), but which it drove into. From its recorded trajectory (oldest first, as
+ * ExplorationReport keeps it), the poses from the newest backwards, up to the first with at least
+ * `clearance` [m] in the field or `max_distance` [m] along the way; when none has that much, up
+ * to the one with the most clearance, if that gains at least `min_gain` [m] over the robot's.
+ * The first pose is the robot's; each heading faces the next pose (a round robot turns in place
+ * first, then drives forward).
+ *
+ * @param join [m] the newest trajectory pose must be this close to the robot, or the trajectory
+ *             does not say how it got here
+ * @return empty when there is no such way back
+ */
+std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
+                                               const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
+                                               const explorer_core::Pose2D& robot, double clearance,
+                                               double max_distance = 1.2, double join = 0.3,
+                                               double min_gain = 0.03);
 
 }  // namespace explorer

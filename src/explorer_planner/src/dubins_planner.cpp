@@ -885,7 +885,12 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
     // that the narrow margin was tried too.
     first.stats.planning_time += second.stats.planning_time;
     if (!detour)
-      first.message += " (keeping narrow_safety_margin: " + second.message + ")";
+    {
+      const std::string prefix = "planner: ";
+      const bool prefixed = second.message.compare(0, prefix.size(), prefix) == 0;
+      first.message +=
+          " (keeping narrow_safety_margin: " + second.message.substr(prefixed ? prefix.size() : 0) + ")";
+    }
     return first;
   }
   if (detour && !(ratio * second.stats.final_length < first.stats.final_length))

@@ -717,18 +717,34 @@ TEST(DubinsPlanner, ImproveIterationsStopsSoonAfterTheFirstSolution)
   EXPECT_NE(why.find("improve_iterations"), std::string::npos) << why;
 }
 
-TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
+namespace
 {
-  // A wall across the room with one door 0.5 m wide: 0.354 m of robot fits, but not with the
-  // full 0.10 m margin on both sides (the door's centre is 0.275 m from the jambs' cell centres).
+/// A wall across an 8 x 6 m room with one door 0.5 m wide: 0.354 m of robot fits, but not with the
+/// full 0.10 m margin on both sides (the door's centre is 0.275 m from the jambs' cell centres).
+OccupancyGrid narrowDoorRoom()
+{
   OccupancyGrid grid = emptyGrid(8, 6);
   addBorder(grid);
   fillRect(grid, 3.9, 0.0, 4.1, 2.75);
   fillRect(grid, 3.9, 3.25, 4.1, 6.0);
+  return grid;
+}
+
+/// From one side of narrowDoorRoom()'s door to the other, goal heading free.
+PlanRequest throughTheDoor()
+{
   PlanRequest req;
   req.start = {2.0, 3.0, 0.0};
   req.goal = {6.0, 3.0, 0.0};
   req.use_goal_heading = false;
+  return req;
+}
+}  // namespace
+
+TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
+{
+  const OccupancyGrid grid = narrowDoorRoom();
+  const PlanRequest req = throughTheDoor();
   unsigned narrow_ok = 0;
   for (int seed = 1; seed <= 5; ++seed)
   {
@@ -769,17 +785,10 @@ TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
 
 TEST(DubinsPlanner, AGoalCutOffOnTheGridFailsWithoutRunningRrtStar)
 {
-  // The door of ANarrowDoorIsPassedWithTheNarrowMarginOnly: closed to the full margin on the grid,
-  // so the full-margin try ends before RRT* runs (it used to spend all 5000 iterations, seconds
-  // with the tree spread over a building), and the narrow try passes it.
-  OccupancyGrid grid = emptyGrid(8, 6);
-  addBorder(grid);
-  fillRect(grid, 3.9, 0.0, 4.1, 2.75);
-  fillRect(grid, 3.9, 3.25, 4.1, 6.0);
-  PlanRequest req;
-  req.start = {2.0, 3.0, 0.0};
-  req.goal = {6.0, 3.0, 0.0};
-  req.use_goal_heading = false;
+  // The narrow door, closed to the full margin on the grid: the full-margin try ends before RRT*
+  // runs (it used to spend all 5000 iterations, seconds with the tree spread over a building).
+  OccupancyGrid grid = narrowDoorRoom();
+  const PlanRequest req = throughTheDoor();
   PlannerParams p = testParams(1);
   p.max_iterations = 5000;
   p.guide_bias = 0.0;  // the grid check does not depend on the guide
@@ -801,7 +810,8 @@ TEST(DubinsPlanner, AGoalCutOffOnTheGridFailsWithoutRunningRrtStar)
   const PlanResult walled = both.plan(req);
   EXPECT_EQ(walled.status, PlanStatus::kNoSolution);
   EXPECT_EQ(walled.stats.iterations, 0u);
-  EXPECT_NE(walled.message.find("keeping narrow_safety_margin"), std::string::npos) << walled.message;
+  EXPECT_NE(walled.message.find("(keeping narrow_safety_margin: no way to the goal"), std::string::npos)
+      << walled.message;
   EXPECT_NE(walled.message.find("0.217 m of clearance"), std::string::npos) << walled.message;
 
   // A goal that is reachable only with corner cutting on the grid is cut off too: the rule of

@@ -20,6 +20,10 @@ narrow_frontiers: true       # a shorter cluster whose frontier goes on through 
 min_narrow_gain: 2.0         # [m2] ... kept when reachable and its viewpoint sees this much unknown;
 narrow_standoff: 0.4         # [m] its viewpoint this far in front of it: looked through, not entered
 viewpoint_search_radius: 1.0 # [m] search for a reachable viewpoint around the median cell
+viewpoint_margin: 0.10       # [m] = the planner's safety_margin: a viewpoint without robot_radius + this of
+                             # known free cells around it (a 0.5 m slot beside a desk) moves to the nearest
+                             # place within the search radius that has them and sees the median cell over
+                             # free cells: looked into, not entered (none there: it stays); 0: off
 
 # Information gain: unknown cells seen from the viewpoint by gain_rays rays up to sensor_range.
 sensor_range: 4.0            # [m]

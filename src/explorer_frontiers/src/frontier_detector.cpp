@@ -488,6 +488,9 @@ bool FrontierDetector::prepare(const OccupancyGrid& grid, std::string& error)
   if (disc_.half_width.empty() || std::abs(disc_resolution_ - g.resolution) > 1e-12)
   {
     disc_ = explorer_core::CellDisc::make(params_.inflationRadius(), g.resolution);
+    roomy_disc_ = params_.viewpoint_margin > 0.0
+                      ? explorer_core::CellDisc::make(params_.robot_radius + params_.viewpoint_margin, g.resolution)
+                      : explorer_core::CellDisc{};
     disc_resolution_ = g.resolution;
   }
   if (g.width != geometry_.width || g.height != geometry_.height || !masks_valid_)
@@ -747,14 +750,15 @@ void FrontierDetector::wavefront(const std::vector<std::size_t>& starts, std::si
       // is "dilated": one mask fewer to read per cell.
       const bool from_dilated = !has(clear, u);
       auto passable = [&](std::size_t c) { return has(clear, c) || (from_dilated && has(dilated, c)); };
+      const std::ptrdiff_t su = static_cast<std::ptrdiff_t>(u);
       for (int j = 0; j < 8; ++j)
       {
-        const std::size_t v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[j]);
+        const std::size_t v = static_cast<std::size_t>(su + off[j]);
         // A diagonal step needs both cells beside it, as the planner's grid guide does
         // (explorer_core::shortestGridPath): a pinch that only a corner-cutting step passes is no
         // way through for the planner, whose goals there would fail until blacklisted.
-        if (j >= 4 && !(passable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[side_y[j - 4]])) &&
-                        passable(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + off[side_x[j - 4]]))))
+        if (j >= 4 && !(passable(static_cast<std::size_t>(su + off[side_y[j - 4]])) &&
+                        passable(static_cast<std::size_t>(su + off[side_x[j - 4]]))))
           continue;
         const uint32_t nd = d + step[j];
         if (has(visited, v))
@@ -884,6 +888,57 @@ bool FrontierDetector::nearestReachableClear(const Cell& m, int r, Cell& best) c
   return best_d2 >= 0;
 }
 
+bool FrontierDetector::nearestRoomyView(const Cell& m, int r, Cell& best)
+{
+  const GridGeometry& g = grid_->geometry;
+  auto& candidates = roomy_scratch_;
+  candidates.clear();
+  for (int y = std::max(0, m.y - r); y <= std::min(g.height - 1, m.y + r); ++y)
+    for (int x = std::max(0, m.x - r); x <= std::min(g.width - 1, m.x + r); ++x)
+    {
+      const long d2 = static_cast<long>(x - m.x) * (x - m.x) + static_cast<long>(y - m.y) * (y - m.y);
+      const std::size_t b = bit(x, y);
+      if (d2 <= static_cast<long>(r) * r && test(visited_, b) && test(clear_, b))
+        candidates.emplace_back(d2, Cell{x, y});
+    }
+  // Nearest first; ties in row-major order, so that the choice does not depend on the sort.
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first
+                              : (a.second.y != b.second.y ? a.second.y < b.second.y : a.second.x < b.second.x);
+  });
+  for (const auto& c : candidates)
+    if (roomy(c.second) && seesOverFree(c.second, m))
+    {
+      best = c.second;
+      return true;
+    }
+  return false;
+}
+
+bool FrontierDetector::roomy(const Cell& c) const
+{
+  const GridGeometry& g = grid_->geometry;
+  const int rr = roomy_disc_.radius_cells;
+  if (c.x < rr || c.y < rr || c.x + rr >= g.width || c.y + rr >= g.height)
+    return false;
+  for (int dy = -rr; dy <= rr; ++dy)
+  {
+    const int hw = roomy_disc_.half_width[dy + rr];
+    for (int x = c.x - hw; x <= c.x + hw; ++x)
+      if (!test(free_, bit(x, c.y + dy)))
+        return false;
+  }
+  return true;
+}
+
+bool FrontierDetector::seesOverFree(const Cell& a, const Cell& b) const
+{
+  const GridGeometry& g = grid_->geometry;
+  return explorer_core::traverseCells(a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5, [&](int cx, int cy, double) {
+    return g.contains(Cell{cx, cy}) && test(free_, bit(cx, cy));
+  });
+}
+
 void FrontierDetector::placeViewpoint(Frontier& f)
 {
   const GridGeometry& g = grid_->geometry;
@@ -910,6 +965,14 @@ void FrontierDetector::placeViewpoint(Frontier& f)
   }
   if (!found)
     return;  // unreachable
+  // A viewpoint squeezed between obstacles (the slot beside a desk) is looked into from where the
+  // robot has room, when such a place sees it.
+  if (!roomy_disc_.half_width.empty() && !roomy(best))
+  {
+    Cell roomy;
+    if (nearestRoomyView(f.median_cell, r, roomy))
+      best = roomy;
+  }
   f.reachable = true;
   f.viewpoint_cell = best;
   f.path_distance = dist_[bit(best.x, best.y)] * (g.resolution / kStraight);

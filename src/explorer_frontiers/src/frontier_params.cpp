@@ -64,6 +64,7 @@ bool FrontierParams::validate(std::string* why) const
   finite_nonneg("min_narrow_gain", min_narrow_gain);
   finite_nonneg("narrow_standoff", narrow_standoff);
   finite_nonneg("viewpoint_search_radius", viewpoint_search_radius);
+  finite_nonneg("viewpoint_margin", viewpoint_margin);
   if (s.str().empty() && !(std::isfinite(sensor_range) && sensor_range > 0.0 && sensor_range <= 100.0))
     s << "sensor_range " << sensor_range << " must be in (0, 100] m";
   if (s.str().empty() && (gain_rays < 1 || gain_rays > 10000))

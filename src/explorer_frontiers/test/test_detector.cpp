@@ -376,6 +376,99 @@ TEST(Viewpoints, UnreachableMedianMovesToNearestReachableCell)
   EXPECT_TRUE(moved);
 }
 
+/// Whether every cell within `radius` of cell c is free (the test's own reading of "roomy").
+bool allFreeWithin(const OccupancyGrid& g, const Cell& c, double radius)
+{
+  const int r = static_cast<int>(std::ceil(radius / g.geometry.resolution));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (std::hypot(dx, dy) * g.geometry.resolution <= radius &&
+          (!g.geometry.contains(Cell{c.x + dx, c.y + dy}) || g.at(c.x + dx, c.y + dy) != kFree))
+        return false;
+  return true;
+}
+
+/// A room of the office (0.05 m cells): a desk against the outer wall (its top face seen, its
+/// side and the 0.35 m gap beneath it unknown) and, between the desk and a divider wall, a 0.5 m
+/// slot. The slot's side along the desk is a frontier whose median cell has the 0.354 m Kobuki's
+/// clear cells around it (the unknown desk is no obstacle), but only 0.07 m to spare at each side
+/// once the desk is seen.
+OccupancyGrid deskSlotRoom()
+{
+  OccupancyGrid g = makeGrid(100, 100, kOccupied, 0.05);
+  fillRect(g, 1, 1, 98, 98, kFree);
+  fillRect(g, 20, 1, 44, 21, kUnknown);    // desk x 1.00-2.25 m and the gap under it, y 0.05-1.10 m
+  fillRect(g, 20, 22, 44, 22, kOccupied);  // its top face, seen from the room
+  fillRect(g, 55, 1, 58, 60, kOccupied);   // the divider, x 2.75-2.95 m: the slot is x 2.25-2.75 m
+  return g;
+}
+
+const Frontier* slotFrontier(const std::vector<Frontier>& fs)
+{
+  for (const Frontier& f : fs)
+    if (f.centroid_x > 2.25 && f.centroid_x < 2.35 && f.centroid_y < 1.1)
+      return &f;
+  return nullptr;
+}
+
+TEST(Viewpoints, ASlotBesideADeskIsLookedIntoFromWhereTheRobotHasRoom)
+{
+  // The office's rooms have such slots; their goals used to lie in the slot, where the controller
+  // stopped blocked at the desk once it was seen (10-13 goals given up per office run). The
+  // viewpoint is now the nearest reachable place with the planner's full margin around it that
+  // sees the median cell: the slot's mouth.
+  const OccupancyGrid g = deskSlotRoom();
+  FrontierParams p;  // Kobuki: 0.177 m, viewpoint_margin 0.10
+  std::string err;
+  for (const double margin : {0.0, 0.10})
+  {
+    p.viewpoint_margin = margin;
+    FrontierDetector d(p);
+    std::vector<Frontier> fs;
+    ASSERT_TRUE(d.detect(g, fs, err)) << err;
+    ASSERT_EQ(d.computeReachability(Pose2D{1.0, 4.0, 0.0}, fs, err), ReachStatus::kOk) << err;
+    const Frontier* f = slotFrontier(fs);
+    ASSERT_NE(f, nullptr);
+    ASSERT_TRUE(f->reachable);
+    const double vx = f->viewpoint.x, vy = f->viewpoint.y;
+    const double mx = g.geometry.cellCenterX(f->median_cell.x), my = g.geometry.cellCenterY(f->median_cell.y);
+    if (margin == 0.0)
+    {
+      EXPECT_EQ(f->viewpoint_cell, f->median_cell);  // in the slot, beside the unseen desk
+      EXPECT_LT(vy, 1.1);
+      continue;
+    }
+    SCOPED_TRACE("viewpoint (" + std::to_string(vx) + ", " + std::to_string(vy) + ")");
+    EXPECT_TRUE(allFreeWithin(g, f->viewpoint_cell, p.robot_radius + p.viewpoint_margin));
+    EXPECT_GT(vy, 1.15);  // out of the slot: above the desk's top face
+    EXPECT_GT(vx, 2.25);                  // where the slot can be seen down
+    EXPECT_LE(std::hypot(vx - mx, vy - my), p.viewpoint_search_radius + 1e-9);
+    EXPECT_NEAR(f->viewpoint.yaw, std::atan2(my - vy, mx - vx), 1e-9);  // facing the median cell
+    EXPECT_NEAR(f->path_distance, d.pathDistance(f->viewpoint_cell), 1e-9);
+  }
+}
+
+TEST(Viewpoints, ANarrowPassageWithNoRoomNearbyIsStillEntered)
+{
+  // A 0.5 m passage, 3 m long, from the room to the unknown: within viewpoint_search_radius of
+  // its end there is no place with the full margin, so the viewpoint stays in the passage (a
+  // frontier the robot can only reach narrowly is still a goal, as through a narrow door).
+  OccupancyGrid g = makeGrid(100, 160, kOccupied, 0.05);
+  fillRect(g, 1, 1, 98, 60, kFree);        // the room, y up to 3.05 m
+  fillRect(g, 45, 61, 54, 120, kFree);     // the passage, x 2.25-2.75 m, y to 6.05 m
+  fillRect(g, 1, 121, 98, 158, kUnknown);  // a hall beyond, not seen yet
+  FrontierParams p;
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  ASSERT_EQ(d.computeReachability(Pose2D{2.5, 1.5, 0.0}, fs, err), ReachStatus::kOk) << err;
+  ASSERT_EQ(fs.size(), 1u);
+  EXPECT_TRUE(fs[0].reachable);
+  EXPECT_GT(fs[0].viewpoint.y, 5.0);  // at the passage's end
+  EXPECT_FALSE(allFreeWithin(g, fs[0].viewpoint_cell, p.robot_radius + p.viewpoint_margin));
+}
+
 TEST(Reachability, RobotInsideDilatedZoneCanLeave)
 {
   // The robot stands next to a wall (inside the dilated zone): frontiers stay reachable.
@@ -406,6 +499,7 @@ TEST(Reachability, ARobotInADoorClosedByTheDilationReachesBothRooms)
   FrontierParams p;
   p.min_frontier_length = 0.0;
   p.max_frontier_extent = 100.0;
+  p.viewpoint_margin = 0.0;  // viewpoints on the strips: path distances from the door to them
   FrontierDetector d(p);
   std::vector<Frontier> fs;
   std::string err;

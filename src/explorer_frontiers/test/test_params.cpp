@@ -88,6 +88,17 @@ TEST(Params, ShippedInflationMarginIsThePlannersNarrowSafetyMargin)
       << " != planner.yaml narrow_safety_margin " << planner["narrow_safety_margin"].as<std::string>();
 }
 
+// A viewpoint is roomy when the planner can reach it with its full margin (safety_margin).
+TEST(Params, ShippedViewpointMarginIsThePlannersSafetyMargin)
+{
+  const YAML::Node frontiers = YAML::LoadFile(kConfig + "/frontiers.yaml");
+  const YAML::Node planner = YAML::LoadFile(kConfig + "/planner.yaml");
+  ASSERT_TRUE(frontiers["viewpoint_margin"] && planner["safety_margin"]);
+  EXPECT_EQ(frontiers["viewpoint_margin"].as<double>(), planner["safety_margin"].as<double>())
+      << "frontiers.yaml viewpoint_margin " << frontiers["viewpoint_margin"].as<std::string>()
+      << " != planner.yaml safety_margin " << planner["safety_margin"].as<std::string>();
+}
+
 TEST(Params, DefaultsCheckFindsADifferingValue)
 {
   std::map<std::string, YAML::Node> yaml{{"min_frontier_length", YAML::Load("0.25")},

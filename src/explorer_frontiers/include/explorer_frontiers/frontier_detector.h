@@ -136,6 +136,9 @@ const char* toString(ReachStatus s);
  *     unknown side of the frontier. A narrow frontier's viewpoint is the reachable clear cell
  *     nearest to narrow_standoff in front of it (against its normal), facing it: a door is looked
  *     through from there, and a recess too narrow to enter is seen as well as it can be.
+ *     A viewpoint without robot_radius + viewpoint_margin of known free cells around it (a slot
+ *     beside a desk) moves to the nearest reachable clear cell within viewpoint_search_radius of
+ *     the median cell that has them and sees the median cell over free cells, when there is one.
  *  4. Reachability. One wavefront (Dijkstra with 8-neighbour steps of 1 and sqrt(2) cells,
  *     bucket queue) from the clear cells under the robot's footprint over the free cells outside
  *     the dilated obstacles gives every viewpoint's reachability and path distance at once. A
@@ -242,6 +245,13 @@ private:
   void placeViewpoint(Frontier& f);
   /// The reachable clear cell nearest to `m` within `r` cells (after the wavefront); false if none.
   bool nearestReachableClear(const explorer_core::Cell& m, int r, explorer_core::Cell& best) const;
+  /// The reachable clear cell nearest to `m` within `r` cells that is roomy() and sees `m` over
+  /// known free cells; false if none (FrontierParams::viewpoint_margin).
+  bool nearestRoomyView(const explorer_core::Cell& m, int r, explorer_core::Cell& best);
+  /// Whether every cell within robot_radius + viewpoint_margin of `c` is known free.
+  bool roomy(const explorer_core::Cell& c) const;
+  /// Whether the segment between the two cell centres crosses only free cells.
+  bool seesOverFree(const explorer_core::Cell& a, const explorer_core::Cell& b) const;
   /// Inclusive bounding box of the known (free or occupied) cells; lo > hi when there is none.
   void knownBox(explorer_core::Cell& lo, explorer_core::Cell& hi) const;
   double frontierNormalYaw(const Frontier& f) const;
@@ -250,6 +260,8 @@ private:
   explorer_core::OccupancyThresholds thresholds_;
   explorer_core::CellDisc disc_;
   double disc_resolution_{0.0};  ///< resolution disc_ was made for
+  explorer_core::CellDisc roomy_disc_;  ///< robot_radius + viewpoint_margin (empty when off)
+  std::vector<std::pair<long, explorer_core::Cell>> roomy_scratch_;  ///< of nearestRoomyView()
   const explorer_core::OccupancyGrid* grid_{nullptr};
   explorer_core::GridGeometry geometry_;  ///< of the grid the masks and keys_ were made for
   bool masks_valid_{false};

@@ -55,6 +55,13 @@ struct FrontierParams
   /// [m] around the median cell (a narrow frontier's: its standoff point), for a free, clear,
   /// reachable cell
   double viewpoint_search_radius{1.0};
+  /// [m] beyond robot_radius (= the planner's safety_margin): a viewpoint without this much of
+  /// known free cells around it (a 0.5 m slot between a wall and a desk whose side is not seen yet,
+  /// which the planner can then only enter with its narrow margin and the controller hardly) moves
+  /// to the reachable clear cell nearest to the median cell, within viewpoint_search_radius, that
+  /// has it and a line of sight over free cells to the median cell: the slot is looked into, not
+  /// entered. Where there is none (a long narrow passage) the viewpoint stays; 0: off.
+  double viewpoint_margin{0.10};
 
   // Information gain: unknown cells seen by `gain_rays` rays cast to `sensor_range`.
   double sensor_range{4.0};  ///< [m]
@@ -109,6 +116,7 @@ struct FrontierParams
     get("min_narrow_gain", min_narrow_gain);
     get("narrow_standoff", narrow_standoff);
     get("viewpoint_search_radius", viewpoint_search_radius);
+    get("viewpoint_margin", viewpoint_margin);
     get("sensor_range", sensor_range);
     get("gain_rays", gain_rays);
     get("gain_closes_gaps", gain_closes_gaps);

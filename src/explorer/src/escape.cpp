@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace explorer
 {
@@ -80,7 +81,8 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
 std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
                                                const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
                                                const explorer_core::Pose2D& robot, double clearance,
-                                               double max_distance, double join, double min_gain)
+                                               double max_distance, double join, double min_gain,
+                                               double min_distance)
 {
   auto dist = [](const explorer_core::Pose2D& a, const explorer_core::Pose2D& b) {
     return std::hypot(a.x - b.x, a.y - b.y);
@@ -90,8 +92,10 @@ std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::
     return {};
   std::vector<explorer_core::Pose2D> path{robot};
   const double now = clearanceAt(distance_field, g, robot.x, robot.y);
-  std::size_t best = 0;  // index in path of the pose with the most clearance
-  double best_clearance = now, walked = 0.0;
+  // Index in path of the pose with the most clearance among those that count (the robot's own
+  // only without min_distance).
+  std::size_t best = 0;
+  double best_clearance = min_distance > 0.0 ? -std::numeric_limits<double>::infinity() : now, walked = 0.0;
   bool arrived = false;
   for (auto it = trajectory.rbegin(); it != trajectory.rend() && !arrived; ++it)
   {
@@ -104,6 +108,8 @@ std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::
       break;
     walked += step;
     path.push_back(*it);
+    if (walked < min_distance)
+      continue;
     const double c = clearanceAt(distance_field, g, it->x, it->y);
     if (c > best_clearance)
     {
@@ -112,7 +118,14 @@ std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::
     }
     arrived = c >= clearance;
   }
-  if (!arrived)
+  if (!arrived && min_distance > 0.0)
+  {
+    if (path.size() < 2)
+      return {};
+    if (best > 0)
+      path.resize(best + 1);  // else the way is shorter than min_distance: all of it
+  }
+  else if (!arrived)
   {
     if (best == 0 || best_clearance - now < min_gain)
       return {};

@@ -698,11 +698,16 @@ private:
     auto retrace = [&] {
       constexpr std::size_t kRecent = 100;
       constexpr double kRetraceClearance = 0.10;  // [m] beyond robot_radius: the planner's usual margin
+      constexpr double kRetraceMax = 1.2;         // [m] of the way back at most
+      // [m] Nothing reachable: the robot may stand with room in a pocket whose neck the map has
+      // narrowed since it drove in (yujin_rnd_hokuyo); a metre back is where it came from.
+      constexpr double kRetraceUnreachable = 1.0;
       const auto& samples = report_.path();
       std::vector<explorer_core::Pose2D> trail;
       for (std::size_t i = samples.size() > kRecent ? samples.size() - kRecent : 0; i < samples.size(); ++i)
         trail.push_back(samples[i].pose);
-      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance);
+      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, kRetraceMax, 0.3,
+                         0.03, retrace_first ? kRetraceUnreachable : 0.0);
       if (path.empty())
         return false;
       NODELET_WARN("explorer: recovering at (%.2f, %.2f): back the way it came, %zu poses to (%.2f, %.2f)", pose.x,

@@ -137,6 +137,62 @@ TEST(RetracePath, DrivesBackTheWayItCameOutOfABentDeadEnd)
   EXPECT_TRUE(explorer::retracePath({}, field, g, robot, 0.277).empty());
 }
 
+TEST(RetracePath, OutOfARoomyPocketGoesBackWhereItCameFrom)
+{
+  // A room (y < 2 m), a neck 0.40 m wide and 0.3 m long (narrower than the frontier dilation of
+  // 2 x 0.217 m: nothing beyond it is reachable from the pocket), and a pocket 1 m wide beyond
+  // it, where the robot stands with room around it. yujin_rnd_hokuyo ended `complete` at 0.575
+  // from such a pocket, the neck having narrowed in the map after the robot drove through: the
+  // way back stopped at the first pose with clearance, 1 mm from the robot.
+  GridGeometry g;
+  g.width = 80;
+  g.height = 80;
+  g.resolution = 0.05;
+  OccupancyGrid grid(g, explorer_core::kOccupied);
+  auto free_rect = [&](double x0, double y0, double x1, double y1) {
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (g.cellCenterX(x) > x0 && g.cellCenterX(x) < x1 && g.cellCenterY(y) > y0 && g.cellCenterY(y) < y1)
+          grid.at(x, y) = explorer_core::kFree;
+  };
+  free_rect(0.1, 0.1, 3.9, 2.0);   // the room
+  free_rect(1.8, 1.9, 2.2, 2.35);  // the neck, x 1.8-2.2 m, y 2.0-2.3 m
+  free_rect(1.5, 2.3, 2.5, 3.6);   // the pocket
+  const cv::Mat field =
+      explorer_core::distanceField(explorer_core::obstacleMask(grid, explorer_core::OccupancyThresholds()), 0.05);
+  const auto c = [&](const Pose2D& p) {
+    const auto cell = g.worldToCell(p.x, p.y);
+    return static_cast<double>(field.at<float>(cell.y, cell.x));
+  };
+  std::vector<Pose2D> trail;  // up from the room through the neck, every 5 cm, then standing still
+  for (double y = 1.0; y <= 2.85 + 1e-9; y += 0.05)
+    trail.push_back(Pose2D{2.025, y, M_PI / 2});
+  for (int i = 0; i < 20; ++i)
+    trail.push_back(trail.back());
+  const Pose2D robot{2.025, trail.back().y, M_PI / 2};
+  ASSERT_GE(c(robot), 0.277);  // room enough: the clearance rule alone goes nowhere
+  const auto nowhere = explorer::retracePath(trail, field, g, robot, 0.277);
+  ASSERT_FALSE(nowhere.empty());
+  EXPECT_LT(std::hypot(nowhere.back().x - robot.x, nowhere.back().y - robot.y), 0.06);
+
+  const auto back = explorer::retracePath(trail, field, g, robot, 0.277, 1.2, 0.3, 0.03, 1.0);
+  ASSERT_GE(back.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.front().y, robot.y);
+  EXPECT_NEAR(back.front().yaw, -M_PI / 2, 1e-9);  // facing down, the way back
+  EXPECT_LT(back.back().y, 2.0 + 1e-9);            // through the neck, into the room
+  EXPECT_GE(robot.y - back.back().y, 1.0 - 1e-9);
+  EXPECT_GE(c(back.back()), 0.277);
+  // Without that much room within 1.2 m: the roomiest pose at least 1 m back, gain or not.
+  const auto roomiest = explorer::retracePath(trail, field, g, robot, 10.0, 1.2, 0.3, 0.03, 1.0);
+  ASSERT_GE(roomiest.size(), 3u);
+  EXPECT_LE(roomiest.back().y, robot.y - 1.0 + 1e-9);
+  // A way shorter than min_distance: all of it.
+  const std::vector<Pose2D> short_trail(trail.end() - 30, trail.end());
+  const auto all = explorer::retracePath(short_trail, field, g, robot, 0.277, 1.2, 0.3, 0.03, 1.0);
+  ASSERT_FALSE(all.empty());
+  EXPECT_NEAR(all.back().y, short_trail.front().y, 1e-9);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -58,12 +58,17 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
  *
  * @param join [m] the newest trajectory pose must be this close to the robot, or the trajectory
  *             does not say how it got here
+ * @param min_distance [m] > 0: only poses at least this far back along the way count (for a robot
+ *             in a roomy pocket whose neck the map has since closed to the dilation: where it came
+ *             from, not where it stands, is connected to the frontiers); when none has
+ *             `clearance`, the one with the most of them, gain or not; when the trajectory is
+ *             shorter, all of it
  * @return empty when there is no such way back
  */
 std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
                                                const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
                                                const explorer_core::Pose2D& robot, double clearance,
                                                double max_distance = 1.2, double join = 0.3,
-                                               double min_gain = 0.03);
+                                               double min_gain = 0.03, double min_distance = 0.0);
 
 }  // namespace explorer

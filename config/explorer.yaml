@@ -16,7 +16,8 @@ stall_timeout: 60.0           # [s] no progress at all while frontiers remain: s
                               # blacklisted, escape move, another frontier); 0: off
 max_stalls: 3                 # stall recoveries in a row, then the exploration ends as stalled
 switch_back_block: 60.0       # [s] a goal given up for a better one is not switched back to meanwhile
-reached_radius: 0.5           # [m] a success counts as a visit only with the robot this close
+reached_radius: 0.5           # [m] a success counts as a visit only with the robot this close; goals this
+                              # close are one place for the closest-approach memory (progress_timeout)
 min_frontier_gain: 0.5        # [m2] a frontier that would show less unknown area is not worth a visit
                               # (slot behind a chair leg): no goal, no bar to completion; 0: off
 frontier_match_radius: 1.0    # [m] the goal's frontier still exists if one lies this close

@@ -179,6 +179,14 @@ bool ExplorationLoop::frontierStillThere(const LoopInputs& in) const
   return false;
 }
 
+bool ExplorationLoop::samePlace(const explorer_core::Pose2D& a, const explorer_core::Pose2D& b) const
+{
+  // Within reached_radius: one visit serves both. Farther, a wall may stand between them: two
+  // viewpoints with the planner's margin on either side of a 0.1 m divider are 0.65 m apart at
+  // least, and the closest approach to one (through the wall) says nothing about the other.
+  return distance(a, b) <= params_.reached_radius;
+}
+
 bool ExplorationLoop::exhausted(const explorer_core::Pose2D& viewpoint) const
 {
   for (const auto& r : reached_)
@@ -208,7 +216,7 @@ void ExplorationLoop::rememberBestDistance()
   if (!goal_)
     return;
   for (auto& v : visited_)
-    if (distance(v.where, *goal_) <= params_.frontier_match_radius)
+    if (samePlace(v.where, *goal_))
     {
       v.best_distance = std::min(v.best_distance, best_distance_);
       return;
@@ -303,7 +311,7 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
   // A place chosen before keeps the closest approach it had: coming back to it is no progress
   // until the robot gets closer than it ever was.
   for (const auto& v : visited_)
-    if (distance(v.where, *goal_) <= params_.frontier_match_radius)
+    if (samePlace(v.where, *goal_))
       best_distance_ = std::min(best_distance_, v.best_distance);
   // The clocks start with the first goal (and again after a pause).
   if (last_progress_at_ < 0.0)
@@ -351,12 +359,24 @@ double ExplorationLoop::goalDistance(const LoopInputs& in) const
   // wall towards a goal is progress although the straight-line distance grows.
   // Without it (a frontier node that does not say), straight; when the goal's frontier is not
   // in this message at all, no approach is measured (the two lengths are not compared).
+  // The nearest frontier is the goal's: two viewpoints at the mouths of two slots on either side of
+  // a divider are 0.8 m apart, and 18 m by path (the office).
   if (in.frontiers)
   {
+    const FrontierGoal* goal_frontier = nullptr;
+    double nearest = params_.frontier_match_radius;
     for (const auto& f : *in.frontiers)
-      if (distance(f.viewpoint, *goal_) <= params_.frontier_match_radius)
-        return f.path_distance >= 0.0 ? f.path_distance : distance(*in.pose, *goal_);
-    return std::numeric_limits<double>::infinity();
+    {
+      const double d = distance(f.viewpoint, *goal_);
+      if (d <= nearest)
+      {
+        nearest = d;
+        goal_frontier = &f;
+      }
+    }
+    if (!goal_frontier)
+      return std::numeric_limits<double>::infinity();
+    return goal_frontier->path_distance >= 0.0 ? goal_frontier->path_distance : distance(*in.pose, *goal_);
   }
   return distance(*in.pose, *goal_);
 }

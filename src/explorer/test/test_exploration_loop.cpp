@@ -643,6 +643,48 @@ TEST(ExplorationLoop, ComingBackToAPlaceAfterTheMapGrewIsAFreshApproach)
   }
 }
 
+TEST(ExplorationLoop, AGoalBehindAWallFromOneReachedIsApproachedByItsOwnPath)
+{
+  // The office: the mouths of two slots on either side of a divider, 0.7 m apart and 18 m apart by
+  // path. The robot stood at the first one; the second is then approached through the corridor.
+  // Neither the first one's closest approach (0 m) nor its frontier, which lies within
+  // frontier_match_radius of the second goal, is the second goal's: each was, and the goal was
+  // given up as no_progress 25 s into the drive (twice in one office run).
+  LoopParams p = testParams();
+  p.progress_timeout = 10.0;
+  p.min_switch_interval = 0.0;
+  ExplorationLoop loop{p};
+  const FrontierGoal here{Pose2D{6, 0, 0}, 6.0, -1.0, 6.0};
+  ASSERT_TRUE(loop.step(ready(0.0, {here}, GoalStatus::kNone, Pose2D{0, 0, 0})).send_goal);
+  double t = 0.0;
+  for (double x = 0.5; x <= 6.0; x += 0.5)  // there, 0.5 m a step
+  {
+    t += 0.5;
+    FrontierGoal h = here;
+    h.path_distance = 6.0 - x;
+    ASSERT_TRUE(loop.step(ready(t, {h}, GoalStatus::kActive, Pose2D{x, 0, 0})).blacklist.empty());
+  }
+  // Arrived; its frontier stays (seen as well as it can be) and the one beyond the divider is next.
+  t += 0.5;
+  FrontierGoal beyond{Pose2D{6, 0.7, 0}, 18.0, -1.0, 18.0};
+  FrontierGoal stays = here;
+  stays.path_distance = 0.0;
+  const LoopCommand next = loop.step(ready(t, {stays, beyond}, GoalStatus::kSucceeded, Pose2D{6, 0, 0}));
+  ASSERT_TRUE(next.send_goal);
+  ASSERT_NEAR(next.send_goal->y, 0.7, 1e-9);
+  // Round through the corridor: its own path distance falls, the first one's grows; the first
+  // frontier is listed first (it is the cheaper one, but exhausted).
+  for (int k = 1; k <= 70; ++k)
+  {
+    t += 0.5;
+    stays.path_distance = 0.25 * k;
+    beyond.path_distance = 18.0 - 0.25 * k;
+    const LoopCommand cmd = loop.step(ready(t, {stays, beyond}, GoalStatus::kActive, Pose2D{6, -0.01 * k, 0}));
+    ASSERT_TRUE(cmd.blacklist.empty()) << "given up at t = " << t << ", " << beyond.path_distance << " m to go";
+    ASSERT_FALSE(cmd.send_goal) << "at t = " << t;
+  }
+}
+
 TEST(ExplorationLoop, StallsAreRecoveredThenEndTheExplorationAsStalled)
 {
   LoopParams p = testParams();

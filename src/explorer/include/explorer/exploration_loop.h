@@ -98,7 +98,8 @@ struct LoopParams
   double exhausted_radius{0.5};
   /// [m] a goal counts as reached (and its frontier as exhausted) only when the robot stands
   /// within this of it as the success arrives; a success status that arrives late, with the robot
-  /// elsewhere, is not a visit.
+  /// elsewhere, is not a visit. Two goals this close are also one place for the memory of the
+  /// closest approach (progress).
   double reached_radius{0.5};
   /// When only blacklisted frontiers are left, the blacklist is cleared (here and in the frontier
   /// node) and they are tried again, at most this many times in an exploration; then the
@@ -254,6 +255,8 @@ private:
   /// Blacklists the goal; then selects the next one, unless `select` is false.
   LoopCommand failGoal(const LoopInputs& in, Outcome why, LoopCommand cmd = LoopCommand(), bool select = true);
   bool frontierStillThere(const LoopInputs& in) const;
+  /// Two goals that count as one place for the closest-approach memory (visited_).
+  bool samePlace(const explorer_core::Pose2D& a, const explorer_core::Pose2D& b) const;
   bool exhausted(const explorer_core::Pose2D& viewpoint) const;
   bool blacklisted(const explorer_core::Pose2D& viewpoint, double now) const;
   bool unproductive(const FrontierGoal& f) const

@@ -282,6 +282,34 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
                             std::max(remaining, 0.0) + p.stop_distance + p.collision_step);
     blocked = blockedArc();
   }
+  const bool along_path =
+      std::fabs(explorer_core::normalizeAngle(proj.tangent_yaw - robot.yaw)) < p.rotate_to_heading_threshold;
+  if (blocked && remaining > 0.0 && along_path)
+  {
+    // Still blocked, along the path: in a door that leaves a few centimetres a side (0.5 m for the
+    // 0.354 m Kobuki), the arc towards a carrot beyond a turn swings the disc into a jamb that a
+    // straighter arc clears (doors_a: blocked in a 0.5 m door of a one-cell wall until the goals
+    // beyond it were given up). The arc halved, then straight, at the creep speed and margin, each
+    // checked as any arc; the path is taken up again once past the jamb.
+    const double toward = kappa;
+    for (const double k : {0.5 * toward, 0.0})
+    {
+      ArcCheck straighter = checker_.check(robot, k, check_length, p.collision_step, p.robot_radius + margin,
+                                           p.robot_radius, scan_points, p.use_map_collision,
+                                           recovery_ ? p.recovery_approach_tolerance : 1e-3);
+      const double fd =
+          straighter.collision ? straighter.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
+      if (!straighter.collision ||
+          (fd > needed && brakingSpeed(fd, p.max_linear_acceleration) >= p.min_regulated_velocity))
+      {
+        kappa = k;
+        arc = std::move(straighter);
+        free_distance = fd;
+        blocked = false;
+        break;
+      }
+    }
+  }
   out.curvature = kappa;
   out.clearance = arc.clearance;
   out.predicted_arc = std::move(arc.arc);

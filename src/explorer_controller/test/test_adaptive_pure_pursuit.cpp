@@ -310,6 +310,58 @@ TEST(AdaptivePurePursuit, ADoorNarrowerThanTheMarginIsCreptThroughWithTheRecover
   EXPECT_FALSE(driveThroughADoorIntoALeftTurn(p, least, jamb));
 }
 
+TEST(AdaptivePurePursuit, OffCentreInANarrowDoorTheArcIsStraightenedPastTheJamb)
+{
+  // doors_a: a 0.5 m door in a one-cell wall (jambs 7.3 cm beyond the Kobuki's radius). The
+  // planner's path keeps its narrow margin to the jamb cells' centres, not their surfaces, so it may
+  // run 5 cm right of the door's middle, and it turns right at the door. The arc to a carrot on the
+  // turn, or to a nearer one, swings the disc into the right jamb; the straight arc clears it. The
+  // robot used to stop there BLOCKED, every time, until the goals beyond the door were given up.
+  ControllerParams p;
+  const double py = -0.05;  // the path, 5 cm right of the middle
+  std::vector<Pose2D> path;
+  const double r = 0.2;
+  for (double x = -0.6; x < 0.0; x += 0.05)
+    path.push_back(Pose2D{x, py, 0.0});
+  for (double a = 0.0; a < M_PI / 2; a += 0.05 / r)
+    path.push_back(Pose2D{r * std::sin(a), py - (r - r * std::cos(a)), -a});
+  for (double y = py - r; y >= -1.5 - 1e-9; y -= 0.05)
+    path.push_back(Pose2D{r, y, -M_PI / 2});
+  std::vector<Point2> jambs;  // the wall's cells beside the door, y = +-0.25 m, x = -0.025..0.025 m
+  for (double x = -0.025; x <= 0.025 + 1e-9; x += 0.01)
+    for (double y = 0.25; y <= 1.0; y += 0.05)
+    {
+      jambs.push_back(Point2{x, y});
+      jambs.push_back(Point2{x, -y});
+    }
+  Pose2D robot{-0.15, py, 0.0};
+  AdaptivePurePursuit c(p);
+  ASSERT_TRUE(c.setPath(path, Pose2D{-0.6, py, 0.0}, nullptr));
+  ControlOutput out;
+  double least = 1e9;
+  bool passed = false;
+  for (int k = 0; k < 600 && !passed; ++k)
+  {
+    std::vector<Point2> seen;  // robot frame
+    const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
+    for (const auto& j : jambs)
+    {
+      seen.push_back(Point2{cy * (j.x - robot.x) + sy * (j.y - robot.y), -sy * (j.x - robot.x) + cy * (j.y - robot.y)});
+      least = std::min(least, std::hypot(j.x - robot.x, j.y - robot.y));
+    }
+    out = c.compute(robot, seen, 0.05);
+    ASSERT_NE(out.state, ControllerState::BLOCKED) << out.message << " at (" << robot.x << ", " << robot.y << ")";
+    robot.x += out.linear * std::cos(robot.yaw) * 0.05;
+    robot.y += out.linear * std::sin(robot.yaw) * 0.05;
+    robot.yaw = explorer_core::normalizeAngle(robot.yaw + out.angular * 0.05);
+    passed = robot.x > 0.025 + p.robot_radius;  // the disc is past the jambs
+  }
+  EXPECT_TRUE(passed) << "stopped at (" << robot.x << ", " << robot.y << ")";
+  // Within the recovery margin by at most the few millimetres that the angular rate limit lets
+  // the turn run on into the straightened arc; never into the jamb.
+  EXPECT_GE(least, p.robot_radius + p.recovery_collision_margin - 0.002);
+}
+
 TEST(AdaptivePurePursuit, AWallAlongsideDoesNotSlowItButAnObstacleTheArcClosesInOnDoes)
 {
   ControllerParams p;

@@ -891,27 +891,32 @@ bool FrontierDetector::nearestReachableClear(const Cell& m, int r, Cell& best) c
 bool FrontierDetector::nearestRoomyView(const Cell& m, int r, Cell& best)
 {
   const GridGeometry& g = grid_->geometry;
-  auto& candidates = roomy_scratch_;
-  candidates.clear();
-  for (int y = std::max(0, m.y - r); y <= std::min(g.height - 1, m.y + r); ++y)
-    for (int x = std::max(0, m.x - r); x <= std::min(g.width - 1, m.x + r); ++x)
+  // The window's offsets, nearest first (ties in row-major order), made once per radius: the
+  // search stops at the first roomy cell, usually a few cells from the frontier.
+  if (roomy_offsets_radius_ != r)
+  {
+    roomy_offsets_.clear();
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (dx * dx + dy * dy <= r * r)
+          roomy_offsets_.push_back(Cell{dx, dy});
+    std::stable_sort(roomy_offsets_.begin(), roomy_offsets_.end(), [](const Cell& a, const Cell& b) {
+      return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y;
+    });
+    roomy_offsets_radius_ = r;
+  }
+  for (const Cell& o : roomy_offsets_)
+  {
+    const Cell c{m.x + o.x, m.y + o.y};
+    if (!g.contains(c))
+      continue;
+    const std::size_t b = bit(c.x, c.y);
+    if (test(visited_, b) && test(clear_, b) && roomy(c) && seesOverFree(c, m))
     {
-      const long d2 = static_cast<long>(x - m.x) * (x - m.x) + static_cast<long>(y - m.y) * (y - m.y);
-      const std::size_t b = bit(x, y);
-      if (d2 <= static_cast<long>(r) * r && test(visited_, b) && test(clear_, b))
-        candidates.emplace_back(d2, Cell{x, y});
-    }
-  // Nearest first; ties in row-major order, so that the choice does not depend on the sort.
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first
-                              : (a.second.y != b.second.y ? a.second.y < b.second.y : a.second.x < b.second.x);
-  });
-  for (const auto& c : candidates)
-    if (roomy(c.second) && seesOverFree(c.second, m))
-    {
-      best = c.second;
+      best = c;
       return true;
     }
+  }
   return false;
 }
 
@@ -921,12 +926,23 @@ bool FrontierDetector::roomy(const Cell& c) const
   const int rr = roomy_disc_.radius_cells;
   if (c.x < rr || c.y < rr || c.x + rr >= g.width || c.y + rr >= g.height)
     return false;
-  for (int dy = -rr; dy <= rr; ++dy)
+  // Row by row (the nearest rows first, where an obstacle beside a viewpoint usually is), a run of
+  // the free mask's bits that must all be set: at most two words a row for a disc of < 64 cells.
+  for (int k = 0; k <= 2 * rr; ++k)
   {
+    const int dy = (k & 1) ? (k + 1) / 2 : -(k / 2);
     const int hw = roomy_disc_.half_width[dy + rr];
-    for (int x = c.x - hw; x <= c.x + hw; ++x)
-      if (!test(free_, bit(x, c.y + dy)))
+    const std::size_t first = bit(c.x - hw, c.y + dy), last = bit(c.x + hw, c.y + dy);
+    for (std::size_t w = first >> 6; w <= last >> 6; ++w)
+    {
+      uint64_t need = ~0ull;
+      if (w == first >> 6)
+        need &= ~0ull << (first & 63);
+      if (w == last >> 6 && (last & 63) != 63)
+        need &= (2ull << (last & 63)) - 1;
+      if ((free_[w] & need) != need)
         return false;
+    }
   }
   return true;
 }

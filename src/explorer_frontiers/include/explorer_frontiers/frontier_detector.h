@@ -261,7 +261,8 @@ private:
   explorer_core::CellDisc disc_;
   double disc_resolution_{0.0};  ///< resolution disc_ was made for
   explorer_core::CellDisc roomy_disc_;  ///< robot_radius + viewpoint_margin (empty when off)
-  std::vector<std::pair<long, explorer_core::Cell>> roomy_scratch_;  ///< of nearestRoomyView()
+  std::vector<explorer_core::Cell> roomy_offsets_;  ///< of nearestRoomyView(): offsets, nearest first
+  int roomy_offsets_radius_{-1};                    ///< the radius [cells] they were made for
   const explorer_core::OccupancyGrid* grid_{nullptr};
   explorer_core::GridGeometry geometry_;  ///< of the grid the masks and keys_ were made for
   bool masks_valid_{false};

@@ -981,13 +981,13 @@ void FrontierDetector::placeViewpoint(Frontier& f)
   }
   if (!found)
     return;  // unreachable
-  // A viewpoint squeezed between obstacles (the slot beside a desk) is looked into from where the
-  // robot has room, when such a place sees it.
+  // A viewpoint without room around it (the slot beside a desk whose side is unseen) is looked
+  // into from where the robot has room, when such a place sees it.
   if (!roomy_disc_.half_width.empty() && !roomy(best))
   {
-    Cell roomy;
-    if (nearestRoomyView(f.median_cell, r, roomy))
-      best = roomy;
+    Cell view;
+    if (nearestRoomyView(f.median_cell, r, view))
+      best = view;
   }
   f.reachable = true;
   f.viewpoint_cell = best;

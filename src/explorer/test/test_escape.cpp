@@ -11,6 +11,21 @@ using explorer_core::Pose2D;
 
 namespace
 {
+/// A 4 x 4 m block of rock (0.05 m cells) to carve rooms and corridors out of.
+struct Carved
+{
+  GridGeometry g{80, 80, 0.05};
+  OccupancyGrid grid{g, explorer_core::kOccupied};
+  /// Frees the cells whose centres lie inside the rectangle [m].
+  void free(double x0, double y0, double x1, double y1)
+  {
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (g.cellCenterX(x) > x0 && g.cellCenterX(x) < x1 && g.cellCenterY(y) > y0 && g.cellCenterY(y) < y1)
+          grid.at(x, y) = explorer_core::kFree;
+  }
+};
+
 /// A 4 x 4 m room (0.05 m cells) with a wall along its right side at x in [3, 3.1].
 struct Room
 {
@@ -83,17 +98,10 @@ TEST(RetracePath, DrivesBackTheWayItCameOutOfABentDeadEnd)
   // A room (x < 2 m), a corridor 0.45 m wide from it to x = 3.2 m, then up a corridor as wide to a
   // dead end at y = 3 m. Half-way up no straight move gains clearance (each one stays in the
   // corridor or runs into its walls); the way the robot came in does, round the bend.
-  GridGeometry g;
-  g.width = 80;
-  g.height = 80;
-  g.resolution = 0.05;
-  OccupancyGrid grid(g, explorer_core::kOccupied);
-  auto free_rect = [&](double x0, double y0, double x1, double y1) {
-    for (int y = 0; y < g.height; ++y)
-      for (int x = 0; x < g.width; ++x)
-        if (g.cellCenterX(x) > x0 && g.cellCenterX(x) < x1 && g.cellCenterY(y) > y0 && g.cellCenterY(y) < y1)
-          grid.at(x, y) = explorer_core::kFree;
-  };
+  Carved carved;
+  const GridGeometry& g = carved.g;
+  OccupancyGrid& grid = carved.grid;
+  const auto free_rect = [&](double x0, double y0, double x1, double y1) { carved.free(x0, y0, x1, y1); };
   free_rect(0.1, 0.1, 2.0, 3.9);    // the room
   free_rect(1.9, 1.3, 3.2, 1.75);   // the corridor
   free_rect(2.75, 1.3, 3.2, 3.0);   // up to the dead end
@@ -144,17 +152,10 @@ TEST(RetracePath, OutOfARoomyPocketGoesBackWhereItCameFrom)
   // it, where the robot stands with room around it. yujin_rnd_hokuyo ended `complete` at 0.575
   // from such a pocket, the neck having narrowed in the map after the robot drove through: the
   // way back stopped at the first pose with clearance, 1 mm from the robot.
-  GridGeometry g;
-  g.width = 80;
-  g.height = 80;
-  g.resolution = 0.05;
-  OccupancyGrid grid(g, explorer_core::kOccupied);
-  auto free_rect = [&](double x0, double y0, double x1, double y1) {
-    for (int y = 0; y < g.height; ++y)
-      for (int x = 0; x < g.width; ++x)
-        if (g.cellCenterX(x) > x0 && g.cellCenterX(x) < x1 && g.cellCenterY(y) > y0 && g.cellCenterY(y) < y1)
-          grid.at(x, y) = explorer_core::kFree;
-  };
+  Carved carved;
+  const GridGeometry& g = carved.g;
+  OccupancyGrid& grid = carved.grid;
+  const auto free_rect = [&](double x0, double y0, double x1, double y1) { carved.free(x0, y0, x1, y1); };
   free_rect(0.1, 0.1, 3.9, 2.0);   // the room
   free_rect(1.8, 1.9, 2.2, 2.35);  // the neck, x 1.8-2.2 m, y 2.0-2.3 m
   free_rect(1.5, 2.3, 2.5, 3.6);   // the pocket

@@ -237,6 +237,20 @@ TEST(AdaptivePurePursuit, AMovingRobotDoesNotStopToAlignWithANewPath)
 
 namespace
 {
+/// The obstacle points (map frame) as the lidar gives them, in the robot's frame; `least` is
+/// lowered to the nearest one's distance from the robot's centre.
+std::vector<Point2> seenFrom(const Pose2D& robot, const std::vector<Point2>& points, double& least)
+{
+  std::vector<Point2> seen;
+  const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
+  for (const auto& j : points)
+  {
+    seen.push_back(Point2{cy * (j.x - robot.x) + sy * (j.y - robot.y), -sy * (j.x - robot.x) + cy * (j.y - robot.y)});
+    least = std::min(least, std::hypot(j.x - robot.x, j.y - robot.y));
+  }
+  return seen;
+}
+
 /// A robot standing 0.5 m before a door 0.44 m wide (jambs 4.3 cm beyond its radius, 0.4 m deep)
 /// follows a path through its middle that turns left with a 0.2 m radius 0.1 m before the door's
 /// end. Returns whether it reached the path's end without BLOCKED, and the least distance of its
@@ -264,14 +278,7 @@ bool driveThroughADoorIntoALeftTurn(const ControllerParams& p, double& least_dis
   least_distance = 1e9;
   for (int k = 0; k < 1200 && out.state != ControllerState::REACHED; ++k)
   {
-    std::vector<Point2> seen;  // robot frame
-    const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
-    for (const auto& j : jambs)
-    {
-      seen.push_back(Point2{cy * (j.x - robot.x) + sy * (j.y - robot.y), -sy * (j.x - robot.x) + cy * (j.y - robot.y)});
-      least_distance = std::min(least_distance, std::hypot(j.x - robot.x, j.y - robot.y));
-    }
-    out = c.compute(robot, seen, 0.05);
+    out = c.compute(robot, seenFrom(robot, jambs, least_distance), 0.05);
     if (out.state == ControllerState::BLOCKED)
       return false;
     robot.x += out.linear * std::cos(robot.yaw) * 0.05;
@@ -342,14 +349,7 @@ TEST(AdaptivePurePursuit, OffCentreInANarrowDoorTheArcIsStraightenedPastTheJamb)
   bool passed = false;
   for (int k = 0; k < 600 && !passed; ++k)
   {
-    std::vector<Point2> seen;  // robot frame
-    const double cy = std::cos(robot.yaw), sy = std::sin(robot.yaw);
-    for (const auto& j : jambs)
-    {
-      seen.push_back(Point2{cy * (j.x - robot.x) + sy * (j.y - robot.y), -sy * (j.x - robot.x) + cy * (j.y - robot.y)});
-      least = std::min(least, std::hypot(j.x - robot.x, j.y - robot.y));
-    }
-    out = c.compute(robot, seen, 0.05);
+    out = c.compute(robot, seenFrom(robot, jambs, least), 0.05);
     ASSERT_NE(out.state, ControllerState::BLOCKED) << out.message << " at (" << robot.x << ", " << robot.y << ")";
     robot.x += out.linear * std::cos(robot.yaw) * 0.05;
     robot.y += out.linear * std::sin(robot.yaw) * 0.05;

@@ -236,13 +236,17 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
   const double needed = state_ == ControllerState::BLOCKED ? p.resume_distance : 0.0;
   double kappa = 0.0, free_distance = 0.0;
   ArcCheck arc;
+  // The arc of curvature k with the current margin and length: its check, the distance free before
+  // the stop, and whether it is blocked (no room to drive at the least regulated speed).
+  const auto checkArc = [&](double k, ArcCheck& a, double& fd) {
+    a = checker_.check(robot, k, check_length, p.collision_step, p.robot_radius + margin, p.robot_radius,
+                       scan_points, p.use_map_collision, recovery_ ? p.recovery_approach_tolerance : 1e-3);
+    fd = a.collision ? a.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
+    return a.collision && (fd <= needed || brakingSpeed(fd, p.max_linear_acceleration) < p.min_regulated_velocity);
+  };
   const auto blockedArc = [&]() {
     kappa = curvatureToPoint(local.x, local.y);
-    arc = checker_.check(robot, kappa, check_length, p.collision_step, p.robot_radius + margin, p.robot_radius,
-                         scan_points, p.use_map_collision, recovery_ ? p.recovery_approach_tolerance : 1e-3);
-    free_distance = arc.collision ? arc.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
-    return arc.collision &&
-           (free_distance <= needed || brakingSpeed(free_distance, p.max_linear_acceleration) < p.min_regulated_velocity);
+    return checkArc(kappa, arc, free_distance);
   };
   bool blocked = blockedArc();
   // Pure pursuit cuts the path's corners by up to the lookahead; where that arc meets a door jamb,
@@ -294,13 +298,9 @@ ControlOutput AdaptivePurePursuit::compute(const explorer_core::Pose2D& robot, c
     const double toward = kappa;
     for (const double k : {0.5 * toward, 0.0})
     {
-      ArcCheck straighter = checker_.check(robot, k, check_length, p.collision_step, p.robot_radius + margin,
-                                           p.robot_radius, scan_points, p.use_map_collision,
-                                           recovery_ ? p.recovery_approach_tolerance : 1e-3);
-      const double fd =
-          straighter.collision ? straighter.contact_distance - p.stop_distance : std::numeric_limits<double>::infinity();
-      if (!straighter.collision ||
-          (fd > needed && brakingSpeed(fd, p.max_linear_acceleration) >= p.min_regulated_velocity))
+      ArcCheck straighter;
+      double fd = 0.0;
+      if (!checkArc(k, straighter, fd))
       {
         kappa = k;
         arc = std::move(straighter);

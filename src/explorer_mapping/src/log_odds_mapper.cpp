@@ -135,6 +135,8 @@ bool MapperParams::validate(std::string* why) const
     s << "max_range " << max_range << " must be >= 0 [m] (0: the scan's range_max)";
   else if (!finite(no_return_clear_range) || !(no_return_clear_range > 0.0))
     s << "no_return_clear_range " << no_return_clear_range << " must be positive [m]";
+  else if (!finite(grazing_margin) || grazing_margin < 0.0 || grazing_margin > 10.0)
+    s << "grazing_margin " << grazing_margin << " must be in [0, 10] [cells]";
   if (why)
     *why = s.str();
   return s.str().empty();
@@ -293,7 +295,7 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     const double dx = c * dirs[i].first - s * dirs[i].second;
     const double dy = s * dirs[i].first + c * dirs[i].second;
     const double l = len * inv_res + (hit ? kBorderPush : 0.0);
-    Beam b{dx * l, dy * l, hit, 0.0, 0.0};
+    Beam b{dx * l, dy * l, hit, 0.0, 0.0, i, 0.0};
     lo_x = std::min(lo_x, b.gx1);
     lo_y = std::min(lo_y, b.gy1);
     hi_x = std::max(hi_x, b.gx1);
@@ -302,6 +304,8 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
   }
   if (beams_.empty())
     return stats;
+  if (params_.grazing_margin > 0.0)
+    markGrazing(params_.grazing_margin);
 
   double gx0 = geometry_.worldToGridX(sensor_pose.x);
   double gy0 = geometry_.worldToGridY(sensor_pose.y);
@@ -374,7 +378,20 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     return true;
   };
   for (const Beam& b : beams_)
-    explorer_core::traverseCells(b.gx0, b.gy0, b.gx1, b.gy1, clear);
+  {
+    if (!(b.keep > 0.0))
+    {
+      explorer_core::traverseCells(b.gx0, b.gy0, b.gx1, b.gy1, clear);
+      continue;
+    }
+    const double ux = b.gx1 - b.gx0, uy = b.gy1 - b.gy0;
+    const double len = std::hypot(ux, uy);
+    if (len > b.keep)
+    {
+      const double f = (len - b.keep) / len;
+      explorer_core::traverseCells(b.gx0, b.gy0, b.gx0 + f * ux, b.gy0 + f * uy, clear);
+    }
+  }
 
   // Pass 3: one hit per marked cell.
   for (const auto& hc : hit_cells_)
@@ -382,6 +399,33 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
   if (!beams_.empty())
     ++scans_integrated_;
   return stats;
+}
+
+void LogOddsMapper::markGrazing(double margin)
+{
+  // Returns off the line of their neighbours by more than this are on another surface [cells].
+  constexpr double kLineTolerance = 1.0;
+  for (std::size_t k = 1; k + 1 < beams_.size(); ++k)
+  {
+    Beam& b = beams_[k];
+    const Beam& p = beams_[k - 1];
+    const Beam& n = beams_[k + 1];
+    if (!b.hit || !p.hit || !n.hit || p.index + 1 != b.index || b.index + 1 != n.index)
+      continue;
+    // The surface's direction t from the neighbours' returns, and the three on one line.
+    const double tx = n.gx1 - p.gx1, ty = n.gy1 - p.gy1;
+    const double t = std::hypot(tx, ty);
+    if (!(t > 1e-9) || std::abs(tx * (b.gy1 - p.gy1) - ty * (b.gx1 - p.gx1)) / t > kLineTolerance)
+      continue;
+    // The beam (from the sensor, at the origin of the relative end points) against the surface.
+    const double len = std::hypot(b.gx1, b.gy1);
+    if (!(len > 0.0))
+      continue;
+    const double sin_a = std::abs(b.gx1 * ty - b.gy1 * tx) / (len * t);
+    const double cos_a = std::abs(b.gx1 * tx + b.gy1 * ty) / (len * t);
+    // margin / tan(a), never more than half the beam (a beam along the surface keeps half).
+    b.keep = cos_a * margin >= 0.5 * len * sin_a ? 0.5 * len : margin * cos_a / sin_a;
+  }
 }
 
 void LogOddsMapper::readRegion(const CellBox& box, std::vector<int16_t>& out) const

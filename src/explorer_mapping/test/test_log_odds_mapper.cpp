@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -50,6 +51,31 @@ RangeScan makeScan(std::vector<float> ranges, double angle_min = 0.0, double inc
   return s;
 }
 
+// Distance from (ox, oy) along (dx, dy) to the boundary of the box [bx0, bx1] x [by0, by1] (slab
+// method): from inside, where the ray leaves it; from outside, where it enters (inf: never).
+double rayBox(double ox, double oy, double dx, double dy, double bx0, double by0, double bx1, double by1, bool inside)
+{
+  double tn = -kInf, tf = kInf;
+  const double o[2] = {ox, oy}, d[2] = {dx, dy}, lo[2] = {bx0, by0}, hi[2] = {bx1, by1};
+  for (int i = 0; i < 2; ++i)
+  {
+    if (d[i] == 0.0)
+    {
+      if (o[i] < lo[i] || o[i] > hi[i])
+        return inside ? 0.0 : kInf;
+      continue;
+    }
+    double ta = (lo[i] - o[i]) / d[i], tb = (hi[i] - o[i]) / d[i];
+    if (ta > tb)
+      std::swap(ta, tb);
+    tn = std::max(tn, ta);
+    tf = std::min(tf, tb);
+  }
+  if (inside)
+    return tf;
+  return (tn <= tf && tn > 0.0) ? tn : kInf;
+}
+
 // Sensor at the centre of cell (0, 20) of smallParams(), i.e. (0.025, 1.025).
 const Pose2D kSensor{0.025, 1.025, 0.0};
 }  // namespace
@@ -78,6 +104,7 @@ TEST(MapperParams, DefaultsAreValidAndBadValuesAreNamed)
       {"max_size", [](MapperParams& p) { p.max_size = 10.0; }},  // below width 20
       {"max_range", [](MapperParams& p) { p.max_range = -1.0; }},
       {"no_return_clear_range", [](MapperParams& p) { p.no_return_clear_range = 0.0; }},
+      {"grazing_margin", [](MapperParams& p) { p.grazing_margin = -1.0; }},
   };
   for (const Case& c : cases)
   {
@@ -379,25 +406,6 @@ TEST(LogOddsMapper, RectangularRoomAgreesWithTheTruth)
 {
   const double x0 = 0.0, y0 = 0.0, x1 = 6.0, y1 = 4.0;  // inner faces
   const double px0 = 3.0, py0 = 1.5, px1 = 3.5, py1 = 2.0;  // pillar
-  auto rayBox = [](double ox, double oy, double dx, double dy, double bx0, double by0, double bx1, double by1,
-                   bool inside) {
-    // Distance from (ox, oy) along (dx, dy) to the box boundary (slab method).
-    double tn = -kInf, tf = kInf;
-    const double o[2] = {ox, oy}, d[2] = {dx, dy}, lo[2] = {bx0, by0}, hi[2] = {bx1, by1};
-    for (int i = 0; i < 2; ++i)
-    {
-      if (d[i] == 0.0)
-        continue;
-      double ta = (lo[i] - o[i]) / d[i], tb = (hi[i] - o[i]) / d[i];
-      if (ta > tb)
-        std::swap(ta, tb);
-      tn = std::max(tn, ta);
-      tf = std::min(tf, tb);
-    }
-    if (inside)
-      return tf;
-    return (tn <= tf && tn > 0.0) ? tn : kInf;
-  };
   MapperParams p;  // growing, default model
   p.origin_x = -1.0;
   p.origin_y = -1.0;
@@ -454,6 +462,61 @@ TEST(LogOddsMapper, RectangularRoomAgreesWithTheTruth)
   ASSERT_GT(known, 0);
   EXPECT_GE(static_cast<double>(agree) / known, 0.99) << "seed " << seed << ": " << agree << " of " << known;
   EXPECT_GE(static_cast<double>(free_known) / free_truth, 0.95) << "seed " << seed;
+}
+
+// A wall 0.03 m thick whose face lies 0.01 m into a row of 0.05 m cells (a one-pixel wall of a
+// 0.03 m world image, as in the corpus's thin_walls), seen by a robot driving along it 0.8 m away:
+// most of the beams that hit it skim it, and each runs through the 0.04 m of free space in that row
+// before its return. Cleared up to their returns (grazing_margin 0), they erase the wall in places
+// (the free cells found next to unknown space there are frontiers that never go away); cleared only
+// up to a cell's distance from the face, the row stays a wall. The row in front stays free.
+TEST(LogOddsMapper, AThinWallSkimmedByTheBeamsStaysAWall)
+{
+  const double wall_y0 = -0.02, wall_y1 = 0.01;  // the wall [m]; its face at y = 0.01
+  auto run = [&](double grazing_margin, int* wall_free, int* wall_occupied, int* front_free) {
+    MapperParams p;  // the default model, 0.05 m cells on a lattice through (0, 0)
+    p.grow = false;
+    p.origin_x = 0.0;
+    p.origin_y = -0.5;
+    p.width = 12.0;
+    p.height = 2.0;
+    p.grazing_margin = grazing_margin;
+    LogOddsMapper m(p);
+    const unsigned seed = 20261224;
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.01);  // the simulator's default
+    RangeScan scan = makeScan(std::vector<float>(360, 0.0f), -M_PI, 2.0 * M_PI / 360.0, 12.0);
+    for (double x = 0.5; x <= 11.5; x += 0.05)
+    {
+      const Pose2D pose{x, 0.8, 0.0};
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+      {
+        const double b = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+        const double r = rayBox(pose.x, pose.y, std::cos(b), std::sin(b), 0.0, wall_y0, 12.0, wall_y1, false);
+        scan.ranges[i] = std::isfinite(r) ? static_cast<float>(r + noise(rng)) : std::numeric_limits<float>::infinity();
+      }
+      m.integrate(pose, scan);
+    }
+    const OccupancyGrid g = m.exportGrid();
+    *wall_free = *wall_occupied = *front_free = 0;
+    const int wall_row = g.geometry.worldToCell(1.0, 0.025).y;  // y in [0, 0.05]
+    for (int cx = g.geometry.worldToCell(2.0, 0.0).x; cx <= g.geometry.worldToCell(10.0, 0.0).x; ++cx)
+    {
+      *wall_free += g.at(cx, wall_row) == explorer_core::kFree;
+      *wall_occupied += g.at(cx, wall_row) == explorer_core::kOccupied;
+      *front_free += g.at(cx, wall_row + 1) == explorer_core::kFree;
+    }
+  };
+  const int cells = 161;  // x in [2, 10]
+  int wall_free, wall_occupied, front_free;
+  run(MapperParams{}.grazing_margin, &wall_free, &wall_occupied, &front_free);
+  std::printf("margin default: wall free %d occupied %d, front free %d\n", wall_free, wall_occupied, front_free);
+  EXPECT_EQ(wall_free, 0) << "wall cells mapped free";
+  EXPECT_GE(wall_occupied, 0.95 * cells) << "the wall row known occupied (the rest stays unknown)";
+  EXPECT_EQ(front_free, cells) << "the free row in front of the wall";
+  run(0.0, &wall_free, &wall_occupied, &front_free);
+  std::printf("margin 0: wall free %d occupied %d, front free %d\n", wall_free, wall_occupied, front_free);
+  EXPECT_GT(wall_free, 0) << "clearing up to every return no longer erases the wall: the test proves nothing";
 }
 
 int main(int argc, char** argv)

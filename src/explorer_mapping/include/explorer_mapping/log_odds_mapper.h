@@ -43,6 +43,13 @@ struct MapperParams
   double max_range{0.0};  ///< returns beyond this are traced up to it without a hit [m]; 0: the scan's range_max
   bool clear_no_return{false};        ///< +inf and r >= range_max (no return) clear free space ...
   double no_return_clear_range{5.0};  ///< ... up to this distance (and never beyond max_range) [m]
+  /// A return that meets its surface at a grazing angle a (the surface's direction estimated from the
+  /// returns of the two neighbouring beams, when the three lie on a line) clears only up to
+  /// grazing_margin * resolution / tan(a) before its end, at most half its length: beyond that the
+  /// beam runs within about this many cells of the surface, through the cells a thin wall shares
+  /// with free space, and would erase the wall where the beam only grazes it. Its return still
+  /// counts. 0: every beam clears up to its return. [cells]
+  double grazing_margin{1.0};
 
   /// False with `why` naming the parameter and its value when a value is unusable.
   bool validate(std::string* why = nullptr) const;
@@ -72,6 +79,7 @@ void readParams(Get&& get, MapperParams& p)
   get("max_range", p.max_range);
   get("clear_no_return", p.clear_no_return);
   get("no_return_clear_range", p.no_return_clear_range);
+  get("grazing_margin", p.grazing_margin);
 }
 
 /// Log-odds of a probability, and back.
@@ -185,8 +193,12 @@ private:
     double gx1, gy1;  // end point [cells]: relative to the sensor, then absolute once placed
     bool hit;         // the end cell holds a return
     double gx0, gy0;  // start point [cells] (the sensor, or where the beam enters the grid)
+    std::size_t index;  // of the range in the scan
+    double keep;        // the last `keep` cells before the end are not cleared (grazing_margin)
   };
 
+  /// Sets each hit beam's `keep` from its incidence on the surface its neighbours' returns trace.
+  void markGrazing(double margin);
   void ensureContains(double gx_min, double gy_min, double gx_max, double gy_max);
   void resize(int add_left, int add_bottom, int add_right, int add_top);
   const std::vector<std::pair<double, double>>& directions(const RangeScan& scan);

@@ -377,6 +377,18 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     }
     return true;
   };
+  // The last stretch of a grazing beam (Beam::keep): a miss there lowers only the cells that do not
+  // lean occupied, so a wall that the beam skims is not erased, and the free cells in front of it
+  // are still cleared.
+  auto clear_unless_occupied = [cells, uw, uh, miss, lo](int cx, int cy, double) {
+    if (static_cast<unsigned>(cx) < uw && static_cast<unsigned>(cy) < uh)
+    {
+      int16_t& v = cells[static_cast<std::size_t>(cy) * uw + static_cast<unsigned>(cx)];
+      if (v > lo && v <= 0)
+        v = static_cast<int16_t>(std::max(v + miss, static_cast<int>(lo)));
+    }
+    return true;
+  };
   for (const Beam& b : beams_)
   {
     if (!(b.keep > 0.0))
@@ -390,7 +402,10 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     {
       const double f = (len - b.keep) / len;
       explorer_core::traverseCells(b.gx0, b.gy0, b.gx0 + f * ux, b.gy0 + f * uy, clear);
+      explorer_core::traverseCells(b.gx0 + f * ux, b.gy0 + f * uy, b.gx1, b.gy1, clear_unless_occupied);
     }
+    else
+      explorer_core::traverseCells(b.gx0, b.gy0, b.gx1, b.gy1, clear_unless_occupied);
   }
 
   // Pass 3: one hit per marked cell.

@@ -44,11 +44,12 @@ struct MapperParams
   bool clear_no_return{false};        ///< +inf and r >= range_max (no return) clear free space ...
   double no_return_clear_range{5.0};  ///< ... up to this distance (and never beyond max_range) [m]
   /// A return that meets its surface at a grazing angle a (the surface's direction estimated from the
-  /// returns of the two neighbouring beams, when the three lie on a line) clears only up to
-  /// grazing_margin * resolution / tan(a) before its end, at most half its length: beyond that the
-  /// beam runs within about this many cells of the surface, through the cells a thin wall shares
-  /// with free space, and would erase the wall where the beam only grazes it. Its return still
-  /// counts. 0: every beam clears up to its return. [cells]
+  /// returns of the two neighbouring beams, when the three lie on a line): over the last
+  /// grazing_margin * resolution / tan(a) of the beam (at most half of it), where it runs within
+  /// about this many cells of the surface, through the cells a thin wall shares with free space, a
+  /// miss lowers only cells that do not lean occupied (log-odds <= 0). So a wall that the beam only
+  /// skims is not erased, and the free cells in front of it are still cleared. Its return counts
+  /// as always. 0: every cell a beam passes gets the miss. [cells]
   double grazing_margin{1.0};
 
   /// False with `why` naming the parameter and its value when a value is unusable.
@@ -194,7 +195,7 @@ private:
     bool hit;         // the end cell holds a return
     double gx0, gy0;  // start point [cells] (the sensor, or where the beam enters the grid)
     std::size_t index;  // of the range in the scan
-    double keep;        // the last `keep` cells before the end are not cleared (grazing_margin)
+    double keep;        // over the last `keep` cells, misses spare the cells that lean occupied (grazing_margin)
   };
 
   /// Sets each hit beam's `keep` from its incidence on the surface its neighbours' returns trace.

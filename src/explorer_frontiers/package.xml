@@ -26,6 +26,7 @@
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -177,6 +177,16 @@ private:
       publishMarkers(out);
   }
 
+  /// Tells the blacklist the time, and says so when it went back (`rosbag play -l` looping, a
+  /// simulator reset): its entries keep the time they had left. Caller holds mutex_.
+  void followClock(double now)
+  {
+    const double back = pipeline_->selector().blacklist().followClock(now);
+    if (back > 0.0)
+      NODELET_WARN("frontiers: time jumped back %.1f s, to %.1f s: the %zu blacklist entries keep the time they had left",
+                   back, now, pipeline_->selector().blacklist().entries().size());
+  }
+
   /// Reachability and selection for the current tf pose. False (with error) when there is no
   /// usable pose or map; `out` then holds the clusters, all unreachable.
   bool computeLocked(explorer_msgs::FrontierArray& out, std::string& error)
@@ -187,7 +197,9 @@ private:
         explorer_ros::lookupPose2D(tf_buffer_, map_header_.frame_id, base_frame_, ros::Time(0), robot, error);
     if (!have_pose)
       robot.x = robot.y = robot.yaw = std::numeric_limits<double>::quiet_NaN();
-    const FrontierResult r = pipeline_->update(robot, ros::Time::now().toSec());
+    const double now = ros::Time::now().toSec();
+    followClock(now);
+    const FrontierResult r = pipeline_->update(robot, now);
     toMsg(r, out);
     out.compute_time = (ros::WallTime::now() - t0).toSec();
     if (!have_pose)
@@ -330,7 +342,9 @@ private:
       NODELET_WARN_THROTTLE(5.0, "%s", res.message.c_str());
       return true;
     }
-    bl.add(x, y, req.radius, req.duration, ros::Time::now().toSec());
+    const double now = ros::Time::now().toSec();
+    followClock(now);
+    bl.add(x, y, req.radius, req.duration, now);
     // The blacklisted goal must not stay selected through hysteresis.
     pipeline_->selector().resetHysteresis();
     res.success = true;

@@ -7,14 +7,28 @@
 
 namespace explorer_frontiers
 {
+double Blacklist::followClock(double now)
+{
+  const double back = last_now_ - now;
+  last_now_ = now;
+  if (!(back > 0.0) || !std::isfinite(back))
+    return 0.0;
+  for (Entry& e : entries_)
+    if (std::isfinite(e.expiry))
+      e.expiry -= back;
+  return back;
+}
+
 void Blacklist::add(double x, double y, double radius, double duration, double now)
 {
+  followClock(now);
   const double expiry = duration > 0.0 ? now + duration : std::numeric_limits<double>::infinity();
   entries_.push_back(Entry{x, y, radius, expiry});
 }
 
 void Blacklist::prune(double now)
 {
+  followClock(now);
   entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.expiry < now; }),
                  entries_.end());
 }

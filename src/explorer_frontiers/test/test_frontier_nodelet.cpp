@@ -1,6 +1,8 @@
 // rostest of FrontierNodelet: publishes a synthetic map and a static tf, then checks that the
 // FrontierArray holds the expected frontiers, that ~get_frontiers and ~blacklist answer, and that a
 // changed map of the same geometry (the incremental path) gives the new frontiers.
+// frontier_nodelet.test runs it on wall time; frontier_time_jump.test runs the *ClockGoesBack* case
+// under /use_sim_time, with this node publishing /clock.
 #include <explorer_msgs/BlacklistGoal.h>
 #include <explorer_msgs/FrontierArray.h>
 #include <explorer_msgs/GetFrontiers.h>
@@ -8,12 +10,17 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <rosgraph_msgs/Log.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <thread>
 
 namespace
 {
@@ -284,6 +291,91 @@ TEST_F(NodeletTest, AMapThatGrowsOrMovesKeepsItsFrontiersInTheWorld)
   const auto back = publishUntil(makeMap(), centroidsAt(top_row_y), 20.0);
   ASSERT_TRUE(back);
   EXPECT_EQ(back->frontier_cells, 100u);
+}
+
+// `rosbag play -l` (or a simulator reset) sends the clock back. The nodelet keeps answering, says
+// that the time jumped, and a blacklisted goal stays blacklisted for the time it had left: not
+// until the old expiry, which after a jump back of 90 s would be 90 s too long.
+TEST_F(NodeletTest, WhenTheClockGoesBackABlacklistEntryKeepsTheTimeItHadLeft)
+{
+  ASSERT_TRUE(ros::Time::isSimTime()) << "run by frontier_time_jump.test, with /use_sim_time true";
+  ros::Publisher clock_pub = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  std::atomic<double> clock{100.0};
+  std::atomic<bool> ticking{true};
+  std::thread ticker([&] {
+    while (ticking && ros::ok())
+    {
+      rosgraph_msgs::Clock c;
+      c.clock = ros::Time(clock.load());
+      clock_pub.publish(c);
+      ros::WallDuration(0.02).sleep();
+    }
+  });
+  std::mutex log_mutex;
+  std::string jump_message;
+  ros::Subscriber log_sub = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    if (m->msg.find("time jumped back") != std::string::npos)
+      jump_message = m->msg;
+  });
+  auto setClock = [&](double t) {
+    clock = t;
+    ros::WallDuration(0.5).sleep();  // delivered to the nodelet
+  };
+
+  ASSERT_TRUE(waitForSelected(20.0)) << "no FrontierArray with a selected goal on /frontiers/frontiers";
+  ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
+  ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
+  ASSERT_TRUE(get.waitForExistence(ros::Duration(10.0)));
+  ASSERT_TRUE(bl.waitForExistence(ros::Duration(10.0)));
+  explorer_msgs::GetFrontiers g;
+  ASSERT_TRUE(get.call(g));
+  ASSERT_GE(g.response.frontiers.selected, 0);
+  const auto best = g.response.frontiers.frontiers[g.response.frontiers.selected].viewpoint.position;
+  // Whether the frontier whose viewpoint is `best` is blacklisted now; false when it is gone.
+  auto bestBlacklisted = [&](bool* found) {
+    *found = false;
+    explorer_msgs::GetFrontiers q;
+    if (!get.call(q))
+      return false;
+    for (const auto& f : q.response.frontiers.frontiers)
+      if (std::hypot(f.viewpoint.position.x - best.x, f.viewpoint.position.y - best.y) < 1e-6)
+      {
+        *found = true;
+        return static_cast<bool>(f.blacklisted);
+      }
+    return false;
+  };
+
+  explorer_msgs::BlacklistGoal b;  // at t = 100, for 30 s
+  b.request.position = best;
+  b.request.radius = 0.2;
+  b.request.duration = 30.0;
+  ASSERT_TRUE(bl.call(b));
+  ASSERT_TRUE(b.response.success) << b.response.message;
+  bool found = false;
+  EXPECT_TRUE(bestBlacklisted(&found));
+  ASSERT_TRUE(found);
+
+  setClock(10.0);  // back 90 s: 30 s left, until t = 40
+  EXPECT_TRUE(bestBlacklisted(&found)) << "at t = 10";
+  EXPECT_TRUE(found);
+  setClock(38.0);
+  EXPECT_TRUE(bestBlacklisted(&found)) << "at t = 38";
+  setClock(42.0);
+  EXPECT_FALSE(bestBlacklisted(&found)) << "at t = 42 the entry had expired (it lasted until the old expiry, 130)";
+  EXPECT_TRUE(found);
+  ASSERT_TRUE(get.call(g));
+  EXPECT_TRUE(g.response.success) << g.response.message;
+  EXPECT_GE(g.response.frontiers.selected, 0);
+  // The topic still runs on the maps that come after the jump.
+  EXPECT_TRUE(waitForSelected(10.0)) << "no FrontierArray after the jump";
+  {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    EXPECT_NE(jump_message.find("back 90.0 s"), std::string::npos) << "no warning, or another: " << jump_message;
+  }
+  ticking = false;
+  ticker.join();
 }
 }  // namespace
 

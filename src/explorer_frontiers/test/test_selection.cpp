@@ -122,6 +122,35 @@ TEST(DistanceThreshold, FartherPreferredAllConsideredWhenNone)
   }
 }
 
+// A bag played in a loop (or a simulator reset) sends the clock back: an entry still lasts the time
+// it had left, not that plus the jump, and an entry for ever stays for ever.
+TEST(Blacklist, WhenTheClockGoesBackAnEntryKeepsTheTimeItHadLeft)
+{
+  FrontierSelector sel(withStrategy("nearest"));
+  auto make = [] { return std::vector<Frontier>{frontierAt(2, 0, 2.0), frontierAt(5, 0, 5.0)}; };
+  Blacklist& bl = sel.blacklist();
+  bl.add(2.0, 0.0, 0.5, 30.0, 100.0);  // until t = 130
+  bl.add(5.0, 0.0, 0.5, 0.0, 100.0);   // for ever
+  EXPECT_EQ(bl.followClock(110.0), 0.0);  // 20 s left
+  EXPECT_DOUBLE_EQ(bl.followClock(5.0), 105.0);
+  EXPECT_EQ(bl.followClock(5.0), 0.0);  // told once
+  EXPECT_TRUE(bl.contains(2.0, 0.0, 24.0));
+  EXPECT_FALSE(bl.contains(2.0, 0.0, 25.5));
+  auto fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 20.0), -1);  // both still blacklisted after the jump
+  fs = make();
+  ASSERT_EQ(sel.select(fs, Pose2D{}, kRes, 26.0), 0);  // the first expired 20 s after the jump
+  EXPECT_NEAR(fs[0].viewpoint.x, 2.0, 1e-12);
+  ASSERT_EQ(bl.entries().size(), 1u);
+  EXPECT_TRUE(std::isinf(bl.entries()[0].expiry));
+  // A jump through add() itself: the older entries are moved back before the new one is added.
+  bl.add(2.0, 0.0, 0.5, 10.0, 50.0);   // until 60
+  bl.add(2.0, 3.0, 0.5, 10.0, 0.0);    // back 50 s: the first until 10, this one until 10
+  EXPECT_TRUE(bl.contains(2.0, 0.0, 9.0));
+  EXPECT_FALSE(bl.contains(2.0, 0.0, 11.0));
+  EXPECT_FALSE(bl.contains(2.0, 3.0, 11.0));
+}
+
 TEST(Blacklist, HonouredUntilExpiryAndCleared)
 {
   FrontierSelector sel(withStrategy("nearest"));

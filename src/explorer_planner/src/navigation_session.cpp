@@ -157,7 +157,7 @@ NavActions NavigationSession::controllerStatus(uint64_t path_id, TrackState stat
     case TrackState::kBlocked:
       return finish(a, NavCode::kBlocked, "controller blocked: " + message, true);
     case TrackState::kFailed:
-      if (failed_since_ < 0.0)
+      if (failed_since_ < 0.0 || now < failed_since_)  // first FAILED, or the clock went back
       {
         failed_since_ = now;
         a.message = "controller stopped (" + message + "); waiting up to " +

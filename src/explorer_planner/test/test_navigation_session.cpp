@@ -182,6 +182,26 @@ TEST(NavigationSession, ControllerBlockedAndPatience)
   EXPECT_TRUE(a.publish_path->empty());
 }
 
+// The clock goes back during a FAILED wait (a bag played in a loop, a simulator reset): the wait
+// starts again from the new time instead of lasting the jump longer.
+TEST(NavigationSession, APatienceWaitRestartsWhenTheClockGoesBack)
+{
+  NavParams p;
+  p.controller_patience = 5.0;
+  NavigationSession s(p);
+  NavActions a = s.start(1, Pose2D{2, 0, 0}, Pose2D{}, 1);
+  a = s.planDone(a.plan_job, success(2.0));
+  const uint64_t path = a.path_id;
+  EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 100.0, "scan stale").finished);
+  a = s.controllerStatus(path, TrackState::kFailed, 3.0, "scan stale");  // back 97 s
+  EXPECT_FALSE(a.finished);
+  EXPECT_NE(a.message.find("waiting up to"), std::string::npos) << a.message;
+  EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 7.5, "scan stale").finished);
+  a = s.controllerStatus(path, TrackState::kFailed, 8.0, "scan stale");
+  ASSERT_TRUE(a.finished);
+  EXPECT_EQ(*a.finished, NavCode::kControllerFailed);
+}
+
 TEST(NavigationSession, CancelStopsAndIgnoresTheQueryInFlight)
 {
   NavigationSession s;

@@ -65,6 +65,12 @@ public:
 
   /// @param duration [s]; 0 (or less) means forever
   void add(double x, double y, double radius, double duration, double now);
+  /**
+   * Follows the caller's clock. When it went back (a bag played in a loop, a simulator reset), each
+   * entry keeps the time it had left, rather than lasting the jump longer. add() and prune() call
+   * it; callers call it to learn of a jump. @return how far the clock went back [s], else 0
+   */
+  double followClock(double now);
   void clear() { entries_.clear(); }
   /// Removes the entries whose centre lies within `radius` [m] of (x, y) (a goal was reached there).
   void removeNear(double x, double y, double radius);
@@ -76,6 +82,7 @@ public:
 
 private:
   std::vector<Entry> entries_;
+  double last_now_{-std::numeric_limits<double>::infinity()};  ///< the latest time seen [s]
 };
 
 /**

@@ -295,7 +295,7 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     const double dx = c * dirs[i].first - s * dirs[i].second;
     const double dy = s * dirs[i].first + c * dirs[i].second;
     const double l = len * inv_res + (hit ? kBorderPush : 0.0);
-    Beam b{dx * l, dy * l, hit, 0.0, 0.0, i, 0.0};
+    Beam b{dx * l, dy * l, hit, 0.0, 0.0, i, 0.0, 0.0, 0.0};
     lo_x = std::min(lo_x, b.gx1);
     lo_y = std::min(lo_y, b.gy1);
     hi_x = std::max(hi_x, b.gx1);
@@ -377,18 +377,10 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     }
     return true;
   };
-  // The last stretch of a grazing beam (Beam::keep): a miss there lowers only the cells that do not
-  // lean occupied, so a wall that the beam skims is not erased, and the free cells in front of it
-  // are still cleared.
-  auto clear_unless_occupied = [cells, uw, uh, miss, lo](int cx, int cy, double) {
-    if (static_cast<unsigned>(cx) < uw && static_cast<unsigned>(cy) < uh)
-    {
-      int16_t& v = cells[static_cast<std::size_t>(cy) * uw + static_cast<unsigned>(cx)];
-      if (v > lo && v <= 0)
-        v = static_cast<int16_t>(std::max(v + miss, static_cast<int>(lo)));
-    }
-    return true;
-  };
+  // The last stretch of a grazing beam (Beam::keep): a cell that the surface through the beam's
+  // return crosses by more than kCrossing cells holds part of the surface and gets no miss; the
+  // others (the free cells in front of a wall whose face lies on a cell border among them) do.
+  constexpr double kCrossing = 0.1;
   for (const Beam& b : beams_)
   {
     if (!(b.keep > 0.0))
@@ -398,14 +390,17 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
     }
     const double ux = b.gx1 - b.gx0, uy = b.gy1 - b.gy0;
     const double len = std::hypot(ux, uy);
-    if (len > b.keep)
-    {
-      const double f = (len - b.keep) / len;
+    const double f = len > b.keep ? (len - b.keep) / len : 0.0;
+    if (f > 0.0)
       explorer_core::traverseCells(b.gx0, b.gy0, b.gx0 + f * ux, b.gy0 + f * uy, clear);
-      explorer_core::traverseCells(b.gx0 + f * ux, b.gy0 + f * uy, b.gx1, b.gy1, clear_unless_occupied);
-    }
-    else
-      explorer_core::traverseCells(b.gx0, b.gy0, b.gx1, b.gy1, clear_unless_occupied);
+    // Signed distance (towards the sensor) of a cell's farthest corner from the surface line.
+    const double half = 0.5 * (std::abs(b.nx) + std::abs(b.ny));
+    const double px = b.gx1, py = b.gy1, nx = b.nx, ny = b.ny;
+    auto clear_unless_crossed = [&clear, px, py, nx, ny, half](int cx, int cy, double d) {
+      const double far = nx * (cx + 0.5 - px) + ny * (cy + 0.5 - py) - half;
+      return far < -kCrossing ? true : clear(cx, cy, d);
+    };
+    explorer_core::traverseCells(b.gx0 + f * ux, b.gy0 + f * uy, b.gx1, b.gy1, clear_unless_crossed);
   }
 
   // Pass 3: one hit per marked cell.
@@ -420,6 +415,7 @@ void LogOddsMapper::markGrazing(double margin)
 {
   // Returns off the line of their neighbours by more than this are on another surface [cells].
   constexpr double kLineTolerance = 1.0;
+  constexpr double kMaxSinGrazing = 0.5;
   for (std::size_t k = 1; k + 1 < beams_.size(); ++k)
   {
     Beam& b = beams_[k];
@@ -438,8 +434,19 @@ void LogOddsMapper::markGrazing(double margin)
       continue;
     const double sin_a = std::abs(b.gx1 * ty - b.gy1 * tx) / (len * t);
     const double cos_a = std::abs(b.gx1 * tx + b.gy1 * ty) / (len * t);
+    // Only shallow returns (a < 30 degrees), whose range noise moves them little across the surface.
+    if (sin_a > kMaxSinGrazing)
+      continue;
     // margin / tan(a), never more than half the beam (a beam along the surface keeps half).
     b.keep = cos_a * margin >= 0.5 * len * sin_a ? 0.5 * len : margin * cos_a / sin_a;
+    // The surface's normal, towards the sensor (at the origin of the relative end points).
+    b.nx = -ty / t;
+    b.ny = tx / t;
+    if (b.nx * b.gx1 + b.ny * b.gy1 > 0.0)
+    {
+      b.nx = -b.nx;
+      b.ny = -b.ny;
+    }
   }
 }
 

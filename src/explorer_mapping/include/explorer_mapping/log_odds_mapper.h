@@ -43,13 +43,14 @@ struct MapperParams
   double max_range{0.0};  ///< returns beyond this are traced up to it without a hit [m]; 0: the scan's range_max
   bool clear_no_return{false};        ///< +inf and r >= range_max (no return) clear free space ...
   double no_return_clear_range{5.0};  ///< ... up to this distance (and never beyond max_range) [m]
-  /// A return that meets its surface at a grazing angle a (the surface's direction estimated from the
-  /// returns of the two neighbouring beams, when the three lie on a line): over the last
-  /// grazing_margin * resolution / tan(a) of the beam (at most half of it), where it runs within
-  /// about this many cells of the surface, through the cells a thin wall shares with free space, a
-  /// miss lowers only cells that do not lean occupied (log-odds <= 0). So a wall that the beam only
-  /// skims is not erased, and the free cells in front of it are still cleared. Its return counts
-  /// as always. 0: every cell a beam passes gets the miss. [cells]
+  /// A return that meets its surface at a grazing angle a below 30 degrees (the surface's line
+  /// through the return, its direction from the returns of the two neighbouring beams when the
+  /// three lie on a line): over the last grazing_margin * resolution / tan(a) of the beam (at most
+  /// half of it), where it runs within about this many cells of the surface, a cell that the line
+  /// crosses by more than a tenth of a cell gets no miss. That cell holds part of the surface: a
+  /// wall thinner than a cell shares it with free space, and the beams that skim the wall would
+  /// erase it. The free cells in front of a wall still get their misses. 0: every cell a beam
+  /// passes gets the miss. [cells]
   double grazing_margin{1.0};
 
   /// False with `why` naming the parameter and its value when a value is unusable.
@@ -195,7 +196,8 @@ private:
     bool hit;         // the end cell holds a return
     double gx0, gy0;  // start point [cells] (the sensor, or where the beam enters the grid)
     std::size_t index;  // of the range in the scan
-    double keep;        // over the last `keep` cells, misses spare the cells that lean occupied (grazing_margin)
+    double keep;        // over the last `keep` cells, cells the surface crosses get no miss (grazing_margin)
+    double nx, ny;      // the surface's unit normal towards the sensor (when keep > 0)
   };
 
   /// Sets each hit beam's `keep` from its incidence on the surface its neighbours' returns trace.

@@ -25,9 +25,10 @@ max_size: 400.0             # [m] the map never grows beyond this width/height
 max_range: 0.0              # [m] returns beyond are cleared up to here, no hit; 0: the scan's range_max
 clear_no_return: false      # +inf or r >= range_max: clear free space (off: glass and black surfaces return nothing)
 no_return_clear_range: 5.0  # [m] how far such beams clear when clear_no_return
-grazing_margin: 1.0         # [cells] a return that grazes its surface (angle a, from its neighbours'
-                            # returns) clears only up to 1 cell / tan(a) before its end, so thin walls
-                            # are not erased by the beams that skim them; 0: clear to every return
+grazing_margin: 1.0         # [cells] over the last 1 cell / tan(a) of a beam that grazes its surface
+                            # (angle a < 30 deg, the surface from its neighbours' returns), the cells
+                            # the surface crosses get no miss: the beams that skim a thin wall do not
+                            # erase it; 0: off
 
 # Scan-to-map matching (docs/mapping.md, "Scan matching"): each scan is matched against the map
 # (correlative search, coarse to fine) before it is integrated, and map -> odom on /tf is the

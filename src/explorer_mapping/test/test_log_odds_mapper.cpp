@@ -468,8 +468,9 @@ TEST(LogOddsMapper, RectangularRoomAgreesWithTheTruth)
 // 0.03 m world image, as in the corpus's thin_walls), seen by a robot driving along it 0.8 m away:
 // most of the beams that hit it skim it, and each runs through the 0.04 m of free space in that row
 // before its return. Cleared up to their returns (grazing_margin 0), they erase the wall in places
-// (the free cells found next to unknown space there are frontiers that never go away); cleared only
-// up to a cell's distance from the face, the row stays a wall. The row in front stays free.
+// (the free cells found next to unknown space there are frontiers that never go away); sparing the
+// cells that the wall's face crosses over the last cell's distance from it, the row stays a wall.
+// The row in front stays free.
 TEST(LogOddsMapper, AThinWallSkimmedByTheBeamsStaysAWall)
 {
   const double wall_y0 = -0.02, wall_y1 = 0.01;  // the wall [m]; its face at y = 0.01

@@ -342,7 +342,10 @@ IntegrationStats LogOddsMapper::integrate(const explorer_core::Pose2D& sensor_po
       }
       stats.clipped = stats.clipped || cut;
       if (end_cut)
+      {
         b.hit = false;
+        b.keep = 0.0;  // its end is the map's edge, not the surface the grazing rule assumed
+      }
     }
     b.gx0 = x0;
     b.gy0 = y0;

@@ -128,6 +128,14 @@ protected:
     return nullptr;
   }
 
+  /// The nodelet's ~get_frontiers and ~blacklist, once both exist (false after 10 s without them).
+  bool connectServices(ros::ServiceClient& get, ros::ServiceClient& bl)
+  {
+    get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
+    bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
+    return get.waitForExistence(ros::Duration(10.0)) && bl.waitForExistence(ros::Duration(10.0));
+  }
+
   ros::NodeHandle nh_;
   tf2_ros::StaticTransformBroadcaster tf_;
   ros::Subscriber sub_;
@@ -172,10 +180,8 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   // 0.177 + inflation_margin 0.04 = 0.217 m = 4.3 cells).
   EXPECT_EQ(fa->frontier_cells, 100u);
 
-  ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
-  ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
-  ASSERT_TRUE(get.waitForExistence(ros::Duration(10.0)));
-  ASSERT_TRUE(bl.waitForExistence(ros::Duration(10.0)));
+  ros::ServiceClient get, bl;
+  ASSERT_TRUE(connectServices(get, bl)) << "no ~get_frontiers or ~blacklist service";
   explorer_msgs::GetFrontiers g;
   ASSERT_TRUE(get.call(g));
   EXPECT_TRUE(g.response.success) << g.response.message;
@@ -324,10 +330,8 @@ TEST_F(NodeletTest, WhenTheClockGoesBackABlacklistEntryKeepsTheTimeItHadLeft)
   };
 
   ASSERT_TRUE(waitForSelected(20.0)) << "no FrontierArray with a selected goal on /frontiers/frontiers";
-  ros::ServiceClient get = nh_.serviceClient<explorer_msgs::GetFrontiers>("/frontiers/get_frontiers");
-  ros::ServiceClient bl = nh_.serviceClient<explorer_msgs::BlacklistGoal>("/frontiers/blacklist");
-  ASSERT_TRUE(get.waitForExistence(ros::Duration(10.0)));
-  ASSERT_TRUE(bl.waitForExistence(ros::Duration(10.0)));
+  ros::ServiceClient get, bl;
+  ASSERT_TRUE(connectServices(get, bl)) << "no ~get_frontiers or ~blacklist service";
   explorer_msgs::GetFrontiers g;
   ASSERT_TRUE(get.call(g));
   ASSERT_GE(g.response.frontiers.selected, 0);

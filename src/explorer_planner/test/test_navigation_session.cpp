@@ -155,14 +155,23 @@ TEST(NavigationSession, SuccessfulReplanResetsTheFailureCount)
   EXPECT_EQ(s.replanFailures(), 0);
 }
 
-TEST(NavigationSession, ControllerBlockedAndPatience)
+/// A session with `patience` whose goal 1 has its path; `path` is that path's id.
+NavigationSession followingWithPatience(double patience, uint64_t* path)
 {
   NavParams p;
-  p.controller_patience = 5.0;
+  p.controller_patience = patience;
   NavigationSession s(p);
   NavActions a = s.start(1, Pose2D{2, 0, 0}, Pose2D{}, 1);
   a = s.planDone(a.plan_job, success(2.0));
-  const uint64_t path = a.path_id;
+  *path = a.path_id;
+  return s;
+}
+
+TEST(NavigationSession, ControllerBlockedAndPatience)
+{
+  uint64_t path = 0;
+  NavigationSession s = followingWithPatience(5.0, &path);
+  NavActions a;
   // FAILED (stale sensors) is waited out for the patience ...
   EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 10.0, "scan stale").finished);
   EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 14.0, "scan stale").finished);
@@ -186,14 +195,10 @@ TEST(NavigationSession, ControllerBlockedAndPatience)
 // starts again from the new time instead of lasting the jump longer.
 TEST(NavigationSession, APatienceWaitRestartsWhenTheClockGoesBack)
 {
-  NavParams p;
-  p.controller_patience = 5.0;
-  NavigationSession s(p);
-  NavActions a = s.start(1, Pose2D{2, 0, 0}, Pose2D{}, 1);
-  a = s.planDone(a.plan_job, success(2.0));
-  const uint64_t path = a.path_id;
+  uint64_t path = 0;
+  NavigationSession s = followingWithPatience(5.0, &path);
   EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 100.0, "scan stale").finished);
-  a = s.controllerStatus(path, TrackState::kFailed, 3.0, "scan stale");  // back 97 s
+  NavActions a = s.controllerStatus(path, TrackState::kFailed, 3.0, "scan stale");  // back 97 s
   EXPECT_FALSE(a.finished);
   EXPECT_NE(a.message.find("waiting up to"), std::string::npos) << a.message;
   EXPECT_FALSE(s.controllerStatus(path, TrackState::kFailed, 7.5, "scan stale").finished);

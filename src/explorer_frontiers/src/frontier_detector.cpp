@@ -203,6 +203,18 @@ struct UnionFind
 
 namespace
 {
+/// The bits of a row's word k (columns 64k .. 64k + 63 of the packed masks) that lie in the
+/// columns x0 .. x1, for a word k between x0 >> 6 and x1 >> 6.
+inline uint64_t columnSpan(int k, int x0, int x1)
+{
+  uint64_t m = ~0ull;
+  if (k == x0 >> 6)
+    m &= ~0ull << (x0 & 63);
+  if (k == x1 >> 6 && (x1 & 63) != 63)
+    m &= (2ull << (x1 & 63)) - 1;
+  return m;
+}
+
 /// Inclusive bounding box of a non-empty set of cells.
 void cellBox(const std::vector<Cell>& cells, Cell& lo, Cell& hi)
 {
@@ -594,11 +606,7 @@ bool FrontierDetector::update(const OccupancyGrid& grid, const cv::Rect& changed
     for (int k = ax0 >> 6; k <= ax1 >> 6; ++k)
     {
       const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
-      uint64_t m = frontier_[o] & ~flood_[o];
-      if (k == ax0 >> 6)
-        m &= ~0ull << (ax0 & 63);
-      if (k == ax1 >> 6 && (ax1 & 63) != 63)
-        m &= (2ull << (ax1 & 63)) - 1;
+      uint64_t m = frontier_[o] & ~flood_[o] & columnSpan(k, ax0, ax1);
       for (; m; m &= m - 1)
       {
         const std::size_t seed = bit(k * 64 + __builtin_ctzll(m), y);
@@ -869,11 +877,7 @@ bool FrontierDetector::nearestReachableClear(const Cell& m, int r, Cell& best) c
     for (int k = xa >> 6; k <= xb >> 6; ++k)
     {
       const std::size_t o = static_cast<std::size_t>(y) * words_ + k;
-      uint64_t bits = visited_[o] & clear_[o];
-      if (k == xa >> 6)
-        bits &= ~0ull << (xa & 63);
-      if (k == xb >> 6 && (xb & 63) != 63)
-        bits &= (2ull << (xb & 63)) - 1;
+      uint64_t bits = visited_[o] & clear_[o] & columnSpan(k, xa, xb);
       for (; bits; bits &= bits - 1)
       {
         const long dx = k * 64 + __builtin_ctzll(bits) - m.x;
@@ -932,15 +936,12 @@ bool FrontierDetector::roomy(const Cell& c) const
   {
     const int dy = (k & 1) ? (k + 1) / 2 : -(k / 2);
     const int hw = roomy_disc_.half_width[dy + rr];
-    const std::size_t first = bit(c.x - hw, c.y + dy), last = bit(c.x + hw, c.y + dy);
-    for (std::size_t w = first >> 6; w <= last >> 6; ++w)
+    const int x0 = c.x - hw, x1 = c.x + hw;
+    const std::size_t row = static_cast<std::size_t>(c.y + dy) * words_;
+    for (int k = x0 >> 6; k <= x1 >> 6; ++k)
     {
-      uint64_t need = ~0ull;
-      if (w == first >> 6)
-        need &= ~0ull << (first & 63);
-      if (w == last >> 6 && (last & 63) != 63)
-        need &= (2ull << (last & 63)) - 1;
-      if ((free_[w] & need) != need)
+      const uint64_t need = columnSpan(k, x0, x1);
+      if ((free_[row + k] & need) != need)
         return false;
     }
   }

@@ -23,15 +23,29 @@ def cases(folder):
             yield f, case, None
 
 
+def failed_case(case):
+    """Whether a testcase element holds a failure or an error."""
+    return case.find("failure") is not None or case.find("error") is not None
+
+
+def file_failed(xml_file):
+    """Whether a result file holds a failed case (an unreadable file counts as failed)."""
+    try:
+        root = ET.parse(xml_file).getroot()
+    except ET.ParseError:
+        return True
+    return any(failed_case(c) for c in root.iter("testcase"))
+
+
 def report_failures(folder):
     shown = 0
     for f, case, parse_error in cases(folder):
         if case is None:
             print(f"FAILED {f.parent.name}/{f.name}: unreadable result XML ({parse_error})")
             continue
-        problems = case.findall("failure") + case.findall("error")
-        if not problems:
+        if not failed_case(case):
             continue
+        problems = case.findall("failure") + case.findall("error")
         shown += 1
         if shown > MAX_CASES:
             continue
@@ -54,7 +68,7 @@ def count(folder):
     for _, case, _ in cases(folder):
         if case is None:
             failed += 1
-        elif case.find("failure") is not None or case.find("error") is not None:
+        elif failed_case(case):
             failed += 1
         elif case.find("skipped") is None and case.get("status", "run") == "run":
             passed += 1

@@ -19,14 +19,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
-
-def failed(xml_file):
-    """Whether a result file holds a failure or error (an unreadable file counts as failed)."""
-    try:
-        root = ET.parse(xml_file).getroot()
-    except ET.ParseError:
-        return True
-    return any(c.find("failure") is not None or c.find("error") is not None for c in root.iter("testcase"))
+from count_results import file_failed as failed  # (this script's folder is on sys.path)
 
 
 def failed_rostests(results):

@@ -101,10 +101,9 @@ TEST(RetracePath, DrivesBackTheWayItCameOutOfABentDeadEnd)
   Carved carved;
   const GridGeometry& g = carved.g;
   OccupancyGrid& grid = carved.grid;
-  const auto free_rect = [&](double x0, double y0, double x1, double y1) { carved.free(x0, y0, x1, y1); };
-  free_rect(0.1, 0.1, 2.0, 3.9);    // the room
-  free_rect(1.9, 1.3, 3.2, 1.75);   // the corridor
-  free_rect(2.75, 1.3, 3.2, 3.0);   // up to the dead end
+  carved.free(0.1, 0.1, 2.0, 3.9);    // the room
+  carved.free(1.9, 1.3, 3.2, 1.75);   // the corridor
+  carved.free(2.75, 1.3, 3.2, 3.0);   // up to the dead end
   const cv::Mat field =
       explorer_core::distanceField(explorer_core::obstacleMask(grid, explorer_core::OccupancyThresholds()), 0.05);
   std::vector<Pose2D> trail;  // the way in, every 5 cm
@@ -155,10 +154,9 @@ TEST(RetracePath, OutOfARoomyPocketGoesBackWhereItCameFrom)
   Carved carved;
   const GridGeometry& g = carved.g;
   OccupancyGrid& grid = carved.grid;
-  const auto free_rect = [&](double x0, double y0, double x1, double y1) { carved.free(x0, y0, x1, y1); };
-  free_rect(0.1, 0.1, 3.9, 2.0);   // the room
-  free_rect(1.8, 1.9, 2.2, 2.35);  // the neck, x 1.8-2.2 m, y 2.0-2.3 m
-  free_rect(1.5, 2.3, 2.5, 3.6);   // the pocket
+  carved.free(0.1, 0.1, 3.9, 2.0);   // the room
+  carved.free(1.8, 1.9, 2.2, 2.35);  // the neck, x 1.8-2.2 m, y 2.0-2.3 m
+  carved.free(1.5, 2.3, 2.5, 3.6);   // the pocket
   const cv::Mat field =
       explorer_core::distanceField(explorer_core::obstacleMask(grid, explorer_core::OccupancyThresholds()), 0.05);
   const auto c = [&](const Pose2D& p) {

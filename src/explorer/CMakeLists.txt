@@ -19,9 +19,10 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: the state machine, the bounding polygon and the run report.
 find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(yaml-cpp REQUIRED)
 include_directories(${OpenCV_INCLUDE_DIRS})
 add_library(explorer_loop src/escape.cpp src/exploration_loop.cpp src/exploration_report.cpp)
-target_link_libraries(explorer_loop ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(explorer_loop ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 
 add_library(explorer_nodelet src/exploration_nodelet.cpp)
 target_link_libraries(explorer_nodelet explorer_loop ${catkin_LIBRARIES})
@@ -42,7 +43,6 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${PROJECT_NAME}_test_${t} explorer_loop)
   endforeach()
   # The robot profile + config/explorer.yaml against the struct defaults.
-  find_package(yaml-cpp REQUIRED)
   catkin_add_gtest(${PROJECT_NAME}_test_params test/test_params.cpp)
   target_link_libraries(${PROJECT_NAME}_test_params explorer_loop yaml-cpp)
   target_compile_definitions(${PROJECT_NAME}_test_params PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

@@ -24,12 +24,12 @@
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
+  <depend>yaml-cpp</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>yaml-cpp</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -31,6 +31,7 @@ add_library(${PROJECT_NAME}
   src/inflation.cpp
   src/map_io.cpp
   src/open_tour.cpp
+  src/results_io.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBS} yaml-cpp)
 
@@ -59,7 +60,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 explorer_add_fuzzer(fuzz_map_load fuzz/fuzz_map_load.cpp ${PROJECT_NAME})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t grid grid_search ray_casting distance_ray_caster inflation map_io bit_rows)
+  foreach(t grid grid_search ray_casting distance_ray_caster inflation map_io bit_rows results_io)
     catkin_add_gtest(${PROJECT_NAME}_test_${t} test/test_${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${PROJECT_NAME}_test_${t} ${PROJECT_NAME})
   endforeach()

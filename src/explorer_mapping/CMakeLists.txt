@@ -7,7 +7,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
 set(CATKIN_DEPS explorer_core explorer_msgs explorer_ros roscpp nodelet pluginlib message_filters tf2_ros
-  geometry_msgs nav_msgs sensor_msgs)
+  geometry_msgs nav_msgs sensor_msgs std_srvs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 
 catkin_package(

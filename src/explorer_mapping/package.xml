@@ -24,6 +24,7 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>libceres-dev</depend>
   <test_depend>yaml-cpp</test_depend>
   <test_depend>gtest</test_depend>

@@ -21,8 +21,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sys/stat.h>
 
 #include "explorer/escape.h"
@@ -157,7 +159,59 @@ private:
       return false;
     }
     loop_ = std::make_unique<ExplorationLoop>(p);
+    if (!node.resume_dir.empty() && !resume(node.resume_dir))
+      return false;
     running_ = autostart_;
+    return true;
+  }
+
+  /**
+   * Continues the report in `dir` (an earlier run's results: a checkpoint, or the files of a run
+   * that was stopped). When the results go to the same folder, its files are first copied into
+   * `before_resume_<n>/` there, so that nothing of the earlier run is lost whatever this one
+   * writes. False, naming the file and the line, when the report cannot be read: the explorer
+   * does not start and writes nothing.
+   */
+  bool resume(const std::string& dir)
+  {
+    std::string error;
+    if (!report_.resume(dir, error))
+    {
+      NODELET_ERROR("explorer: cannot resume from '%s': %s; not starting (nothing is written)", dir.c_str(),
+                    error.c_str());
+      report_ = ExplorationReport();
+      return false;
+    }
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!results_dir_.empty() && fs::equivalent(dir, results_dir_, ec))
+    {
+      fs::path backup;
+      for (int n = 1; backup.empty() || fs::exists(backup, ec); ++n)
+        backup = fs::path(dir) / ("before_resume_" + std::to_string(n));
+      std::error_code failed;
+      if (fs::create_directory(backup, failed))
+        for (const auto& entry : fs::directory_iterator(dir, failed))
+        {
+          if (entry.is_regular_file(ec) && !fs::copy_file(entry.path(), backup / entry.path().filename(), ec))
+            failed = ec;
+          if (failed)
+            break;
+        }
+      if (failed)
+      {
+        NODELET_ERROR("explorer: cannot keep a copy of '%s' in '%s' (%s); not starting, so nothing in it is "
+                      "overwritten",
+                      dir.c_str(), backup.c_str(), failed.message().c_str());
+        report_ = ExplorationReport();
+        return false;
+      }
+      NODELET_INFO("explorer: the files of the run resumed are kept in %s", backup.c_str());
+    }
+    resumed_start_ = report_.path().empty() ? std::optional<explorer_core::Pose2D>() : report_.path().front().pose;
+    NODELET_INFO("explorer: resuming the report of '%s': %.1f s, %.1f m travelled, %zu coverage samples; max_time "
+                 "counts from now",
+                 dir.c_str(), report_.timeOffset(), report_.distance(), report_.coverage().size());
     return true;
   }
 
@@ -261,10 +315,18 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     if (finished_ || loop_->state() == LoopState::kStopped)
     {
+      // A new exploration: a new report, and the frontier node forgets the old one's blacklist.
       loop_->restart();
       finished_ = false;
       started_at_ = -1.0;
       report_ = ExplorationReport();
+      resumed_start_.reset();
+      plans_ = 0;
+      explorer_msgs::BlacklistGoal clear;
+      clear.request.radius = 0.0;  // everything
+      clear.request.clear = true;
+      if (!blacklist_client_.call(clear) || !clear.response.success)
+        NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist for the new exploration");
     }
     running_ = true;
     res.success = true;
@@ -396,7 +458,7 @@ private:
     if (started_at_ < 0.0 && in.map_ready && in.pose)
     {
       started_at_ = in.now;
-      start_pose_ = *in.pose;
+      start_pose_ = resumed_start_ ? *resumed_start_ : *in.pose;  // a resumed run returns to the first start
       NODELET_INFO("explorer: exploration started at (%.2f, %.2f)", pose.x, pose.y);
     }
     in.frontiers = frontiers_;
@@ -630,7 +692,7 @@ private:
     s.known_area = coverage_.known_m2;
     s.known_free_area = coverage_.known_free_m2;
     s.distance_travelled = report_.distance();
-    s.elapsed_time = started_at_ >= 0.0 ? now() - started_at_ : 0.0;
+    s.elapsed_time = report_.timeOffset() + (started_at_ >= 0.0 ? now() - started_at_ : 0.0);
     s.replans = plans_ > loop_->goalsSent() ? plans_ - loop_->goalsSent() : 0;
     s.failures = loop_->failures();
     return s;
@@ -853,6 +915,7 @@ private:
   double done_without_result_since_{-1.0};
   double started_at_{-1.0};
   explorer_core::Pose2D start_pose_;
+  std::optional<explorer_core::Pose2D> resumed_start_;  ///< the first start of a resumed run
   geometry_msgs::PoseStamped goal_;
   std::string results_dir_, map_frame_, base_frame_;
 

@@ -8,6 +8,10 @@
          [lidar_port:=/dev/...] [lidar_frame:=laser] [kobuki_port:=/dev/kobuki]
      slam:=true: our mapper is not started; an external SLAM (gmapping, slam_toolbox, cartographer)
      must publish /map and the tf map -> odom (README "Real TurtleBot").
+     resume:=DIR continues a run that was stopped or crashed from DIR's files: the mapper starts from
+     DIR/map.yaml with map -> odom at the last pose of DIR/path.csv, so the robot must stand where
+     that run left it (its odometry restarts at zero; after a crash the pose is the last
+     checkpoint's). With slam:=true only the report goes on.
      The drivers come from .rosinstall (they are not in Debian). -->
 <launch>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
@@ -21,7 +25,9 @@
   <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
-  <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
+  <arg name="resume" default="" doc="a results folder (a checkpoint, or a stopped run) to continue from: its map is the
+       prior, the robot stands at its last pose, and the report goes on; results_dir defaults to it"/>
+  <arg name="results_dir" default="$(eval resume if resume != '' else optenv('HOME', '/tmp') + '/explorer_results')"/>
   <arg name="max_time" default="1800" doc="[s] exploration time limit (0: none)"/>
   <arg name="seed" default="1"/>
   <arg name="return_to_start" default="false" doc="drive back to the start pose once exploration is complete"/>
@@ -61,6 +67,7 @@
     <arg name="use_mapping" value="$(eval not slam)"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
     <arg name="scan_matching" value="$(arg scan_matching)"/>
+    <arg name="resume" value="$(arg resume)"/>
     <arg name="end_on_done" value="$(arg end_on_done)"/>
   </include>
 

@@ -4,7 +4,10 @@
      summary.yaml, coverage.png and path.png.
        roslaunch explorer_bringup explore_sim.launch world:=<map yaml> x:=<m> y:=<m> yaw:=<rad>
          rviz:=<true|false> speed:=<sim speed factor> strategy:=<nearest|farthest|combined|tour>
-         results_dir:=<dir> max_time:=<sim s> -->
+         results_dir:=<dir> max_time:=<sim s> resume:=<results dir>
+     resume:=DIR continues a run from DIR's last checkpoint (or its stopped results): the robot
+     starts at the last pose of DIR/path.csv, the mapper starts from DIR/map.yaml, and the report
+     goes on in DIR (its earlier files are first copied into DIR/before_resume_<n>/). -->
 <launch>
   <arg name="config_dir" default="$(find explorer_bringup)/config"/>
   <arg name="robot_profile" default="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
@@ -18,7 +21,9 @@
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="speed" default="5.0" doc="sim seconds per wall second (0: as fast as possible)"/>
   <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
-  <arg name="results_dir" default="$(optenv HOME /tmp)/explorer_results"/>
+  <arg name="resume" default="" doc="a results folder (a checkpoint, or a stopped run) to continue from: its map is the
+       prior, the robot stands at its last pose, and the report goes on; results_dir defaults to it"/>
+  <arg name="results_dir" default="$(eval resume if resume != '' else optenv('HOME', '/tmp') + '/explorer_results')"/>
   <arg name="max_time" default="1800" doc="[sim s] exploration time limit (0: none)"/>
   <arg name="seed" default="1"/>
   <arg name="return_to_start" default="false" doc="drive back to the start pose once exploration is complete"/>
@@ -42,6 +47,7 @@
     <param name="start_x" value="$(arg x)"/>
     <param name="start_y" value="$(arg y)"/>
     <param name="start_yaw" value="$(arg yaw)"/>
+    <param name="resume_dir" value="$(arg resume)"/>
     <param name="speed_factor" value="$(arg speed)"/>
     <param name="publish_static_tf" value="false"/>
     <param name="seed" value="$(arg seed)"/>
@@ -59,6 +65,7 @@
     <arg name="end_on_done" value="$(arg end_on_done)"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
     <arg name="scan_matching" value="$(arg scan_matching)"/>
+    <arg name="resume" value="$(arg resume)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find explorer_bringup)/rviz/explorer.rviz"/>

@@ -6,8 +6,11 @@ outcome running, every checkpoint_period of sim time) the launch's process group
 Ctrl-C), SIGTERM, or SIGKILL, at a seeded moment after that. After SIGINT and SIGTERM the results
 folder must hold map.pgm/map.yaml, summary.yaml with outcome stopped, coverage.csv and path.csv;
 after SIGKILL at least the last checkpoint. In every case the files parse and the map agrees with
-the world where it says free.
+the world where it says free. Last, a run killed that way is resumed from its folder
+(resume:=DIR): it must start from the saved map at the saved pose, carry the report on and
+complete the exploration.
 """
+import math
 import os
 import random
 import shutil
@@ -29,6 +32,7 @@ from test_playback import WORLD, load_pgm_world  # noqa: E402
 
 SEED = 13                # of the moments at which the signals are sent
 CHECKPOINT_TIMEOUT = 90.0  # [wall s] for the first checkpoint
+RESUME_TIMEOUT = 240.0     # [wall s] for a resumed run to complete
 MIN_FREE_AGREEMENT = 0.97  # of the saved map's free cells, free in the world too
 
 
@@ -79,6 +83,17 @@ class Shutdown(unittest.TestCase):
             kill_all(descendants(launch.pid) + nodes)
         return results
 
+    @staticmethod
+    def read_rows(path):
+        with open(path) as f:
+            return [[float(v) for v in r.split(',')] for r in f.read().splitlines()[1:] if r.strip()]
+
+    def read_report(self, results):
+        with open(os.path.join(results, 'summary.yaml')) as f:
+            summary = yaml.safe_load(f)
+        return (summary, self.read_rows(os.path.join(results, 'coverage.csv')),
+                self.read_rows(os.path.join(results, 'path.csv')))
+
     def check_files(self, results, outcome):
         with open(os.path.join(results, 'summary.yaml')) as f:
             summary = yaml.safe_load(f)
@@ -116,6 +131,53 @@ class Shutdown(unittest.TestCase):
     def test_3_sigkill(self):
         # Nothing runs after a SIGKILL: the last checkpoint is what is left, whole.
         self.check_files(self.explore_then(signal.SIGKILL), ('running',))
+
+    def test_4_resume_after_sigkill(self):
+        results = self.explore_then(signal.SIGKILL)
+        before, coverage0, path0 = self.read_report(results)
+        self.assertEqual(before['outcome'], 'running')
+        # No pose is given: the robot must stand at the checkpoint's last pose, not at the default start.
+        launch = subprocess.Popen(
+            ['roslaunch', 'explorer_bringup', 'explore_sim.launch', 'world:=' + WORLD, 'speed:=6',
+             'max_time:=900', 'resume:=' + results],
+            stdin=subprocess.DEVNULL, start_new_session=True)
+        try:
+            deadline = time.time() + RESUME_TIMEOUT
+            while time.time() < deadline and launch.poll() is None:
+                time.sleep(0.5)
+            self.assertIsNotNone(launch.poll(), 'the resumed run did not end within %.0f s' % RESUME_TIMEOUT)
+        finally:
+            stop_group(launch, signal.SIGKILL, 5)
+            kill_all(descendants(launch.pid))
+        # The earlier run's files are kept as they were.
+        kept = os.path.join(results, 'before_resume_1')
+        with open(os.path.join(kept, 'summary.yaml')) as f:
+            self.assertEqual(yaml.safe_load(f), before)
+        self.assertEqual(self.read_rows(os.path.join(kept, 'path.csv')), path0)
+
+        after, coverage, path = self.read_report(results)
+        self.assertEqual(after['outcome'], 'complete')
+        self.check_files(results, ('complete',))
+        # The report goes on: the earlier rows first, as they were, then later times.
+        self.assertEqual(coverage[:len(coverage0)], coverage0)
+        self.assertEqual(path[:len(path0)], path0)
+        self.assertGreater(len(path), len(path0))
+        times = [r[0] for r in coverage]
+        self.assertEqual(times, sorted(times))
+        self.assertGreater(after['sim_time_s'], before['sim_time_s'])
+        self.assertGreaterEqual(after['distance_m'], before['distance_m'])
+        self.assertGreaterEqual(after['goals'], before['goals'])
+        # It went on from the saved pose ...
+        first_new = path[len(path0)]
+        self.assertLess(math.hypot(first_new[1] - path0[-1][1], first_new[2] - path0[-1][2]), 0.3,
+                        'the resumed run started at (%.2f, %.2f), the checkpoint ended at (%.2f, %.2f)' %
+                        (first_new[1], first_new[2], path0[-1][1], path0[-1][2]))
+        # ... with the saved map: its first map already knew what the checkpoint knew (an empty
+        # mapper would start from one scan).
+        first_sample = coverage[len(coverage0)]
+        self.assertGreaterEqual(first_sample[2], 0.9 * coverage0[-1][2],
+                                'the resumed run knew %.1f m2 at first, the checkpoint %.1f m2' %
+                                (first_sample[2], coverage0[-1][2]))
 
 
 if __name__ == '__main__':

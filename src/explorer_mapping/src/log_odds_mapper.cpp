@@ -222,6 +222,55 @@ void LogOddsMapper::reset()
   dirty_ = CellBox{};
 }
 
+bool LogOddsMapper::loadPrior(const explorer_core::OccupancyGrid& prior, std::string* why, long long* dropped)
+{
+  std::string invalid;
+  if (!prior.valid(&invalid))
+  {
+    if (why)
+      *why = "prior map: " + invalid;
+    return false;
+  }
+  const auto& pg = prior.geometry;
+  if (std::abs(pg.resolution - params_.resolution) > 1e-6 * params_.resolution)
+  {
+    if (why)
+      *why = "prior map: resolution " + std::to_string(pg.resolution) + " m differs from the mapper's resolution " +
+             std::to_string(params_.resolution) + " m";
+    return false;
+  }
+  // Cell centres of the prior's corner cells, in this map's continuous grid coordinates.
+  const double gx0 = geometry_.worldToGridX(pg.origin_x + 0.5 * pg.resolution);
+  const double gy0 = geometry_.worldToGridY(pg.origin_y + 0.5 * pg.resolution);
+  if (params_.grow)
+    ensureContains(gx0, gy0, gx0 + pg.width - 1, gy0 + pg.height - 1);
+  // ensureContains() may have moved the origin: the prior's cells again, in the final lattice.
+  const double fx0 = geometry_.worldToGridX(pg.origin_x + 0.5 * pg.resolution);
+  const double fy0 = geometry_.worldToGridY(pg.origin_y + 0.5 * pg.resolution);
+  const auto occupied = static_cast<int16_t>((static_cast<int>(occupied_) + max_) / 2);
+  const auto free = static_cast<int16_t>((static_cast<int>(free_) + min_) / 2);
+  long long outside = 0;
+  for (int y = 0; y < pg.height; ++y)
+    for (int x = 0; x < pg.width; ++x)
+    {
+      const int8_t v = prior.at(x, y);
+      if (v != explorer_core::kOccupied && v != explorer_core::kFree)
+        continue;
+      const int cx = static_cast<int>(std::floor(fx0 + x));
+      const int cy = static_cast<int>(std::floor(fy0 + y));
+      if (!geometry_.contains(cx, cy))
+      {
+        ++outside;
+        continue;
+      }
+      cells_[geometry_.index(cx, cy)] = v == explorer_core::kOccupied ? occupied : free;
+      dirty_.add(cx, cy);
+    }
+  if (dropped)
+    *dropped = outside;
+  return true;
+}
+
 double LogOddsMapper::logOddsAt(int cx, int cy) const { return cells_[geometry_.index(cx, cy)] / kScale; }
 
 int8_t LogOddsMapper::valueAt(int cx, int cy) const { return classify(cells_[geometry_.index(cx, cy)]); }

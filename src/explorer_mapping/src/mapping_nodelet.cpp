@@ -9,6 +9,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -22,6 +23,7 @@
 #include <string>
 
 #include "explorer_core/map_io.h"
+#include "explorer_core/results_io.h"
 #include "explorer_mapping/log_odds_mapper.h"
 #include "explorer_mapping/matching_mapper.h"
 #include "explorer_mapping/node_params.h"
@@ -36,6 +38,7 @@ constexpr char kScanTopic[] = "scan";
 constexpr char kMapTopic[] = "map";
 constexpr char kMetadataTopic[] = "map_metadata";
 constexpr char kSaveService[] = "save_map";
+constexpr char kResetService[] = "reset";
 constexpr double kWarnPeriod = 5.0;  // [s] between repeated warnings
 }  // namespace
 
@@ -88,6 +91,8 @@ private:
       throw;
     }
     pose_frame_ = params_.publish_map_to_odom ? params_.odom_frame : params_.map_frame;
+    if (!params_.resume_dir.empty())
+      resumeFrom(params_.resume_dir);
 
     tf_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
@@ -103,13 +108,17 @@ private:
       t.header.stamp = ros::Time::now();
       t.header.frame_id = params_.map_frame;
       t.child_frame_id = params_.odom_frame;
-      t.transform.rotation.w = 1.0;
+      t.transform.translation.x = correction_.x;  // identity, unless resumed
+      t.transform.translation.y = correction_.y;
+      t.transform.rotation.z = std::sin(0.5 * correction_.yaw);
+      t.transform.rotation.w = std::cos(0.5 * correction_.yaw);
       static_broadcaster_->sendTransform(t);
     }
 
     map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>(kMapTopic, 1, true);
     metadata_pub_ = nh.advertise<nav_msgs::MapMetaData>(kMetadataTopic, 1, true);
     save_srv_ = pnh.advertiseService(kSaveService, &MappingNodelet::saveMap, this);
+    reset_srv_ = pnh.advertiseService(kResetService, &MappingNodelet::resetMap, this);
 
     // The filter holds each scan until tf can place its frame in pose_frame_ at the scan's stamp,
     // which is what makes bag playback (tf slightly behind the scans) work.
@@ -133,6 +142,35 @@ private:
                    "%.2f rad, %.1f s; map -> odom at %.1f Hz, %.2f s ahead",
                    smp.linear_window, smp.angular_window, smp.levels, smp.min_score, mfp.min_translation,
                    mfp.min_rotation, mfp.max_interval, params_.map_to_odom_rate, params_.transform_tolerance);
+  }
+
+  /**
+   * A resumed exploration: the saved map of `dir` becomes the prior, and map -> odom starts at the
+   * last pose of its path (the robot has not moved since, and its odometry restarted at zero).
+   * What cannot be read is named, and the mapper starts empty instead: it keeps running.
+   */
+  void resumeFrom(const std::string& dir)
+  {
+    explorer_core::LoadedMap prior;
+    explorer_core::TimedPose last;
+    std::string error;
+    long long dropped = 0;
+    if (!explorer_core::loadMap(dir + "/map.yaml", prior, error) ||
+        !explorer_core::readResumePose(dir, last, error) || !mapper_->loadPrior(prior.grid, &error, &dropped))
+    {
+      NODELET_ERROR("mapping: cannot resume from '%s': %s; starting with an empty map and map -> odom identity",
+                    dir.c_str(), error.c_str());
+      return;
+    }
+    correction_ = last.pose;
+    changed_ = true;  // the prior is published at once, before any scan
+    if (matching_)
+      matching_->setCorrection(last.pose);
+    const std::string lost = dropped > 0 ? ", " + std::to_string(dropped) + " cells beyond the bounds dropped" : "";
+    NODELET_INFO("mapping: resumed from '%s': prior map %s%s; map -> odom starts at the last pose (%.2f, %.2f, "
+                 "%.2f rad) of %.1f s",
+                 dir.c_str(), prior.grid.geometry.describe().c_str(), lost.c_str(), last.pose.x, last.pose.y,
+                 last.pose.yaw, last.time);
   }
 
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
@@ -188,8 +226,9 @@ private:
                               match_counts_[0], match_counts_[1], match_counts_[2], u.match.score, correction_.x,
                               correction_.y, correction_.yaw);
       }
-      else
-        stats = mapper_->integrate(pose, scan_);
+      else  // the laser pose in odom, placed in the map by the static map -> odom (identity unless resumed)
+        stats = mapper_->integrate(params_.publish_map_to_odom ? explorer_core::compose(correction_, pose) : pose,
+                                   scan_);
       last_stamp_ = msg->header.stamp;
       changed_ = true;
       if (stats.grew)
@@ -282,6 +321,28 @@ private:
 
   void tfTimer(const ros::TimerEvent&) { publishCorrection(); }
 
+  /// ~reset: forgets the map (back to the initial bounds, all unknown) and, with scan matching, the
+  /// correction, as for a new exploration (the simulator reset, scripts/bench soak). A static
+  /// map -> odom stays as it was sent.
+  bool resetMap(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (matching_)
+      {
+        matching_->reset();
+        correction_ = matching_->correction();
+      }
+      else
+        mapper_->reset();
+      changed_ = true;
+    }
+    res.success = true;
+    res.message = "map reset to " + mapper_->geometry().describe();
+    NODELET_INFO("mapping: %s", res.message.c_str());
+    return true;
+  }
+
   bool saveMap(explorer_msgs::SaveMap::Request& req, explorer_msgs::SaveMap::Response& res)
   {
     const std::string path = req.path.empty() ? params_.save_path : req.path;
@@ -326,7 +387,7 @@ private:
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> filter_;
   ros::Publisher map_pub_;
   ros::Publisher metadata_pub_;
-  ros::ServiceServer save_srv_;
+  ros::ServiceServer save_srv_, reset_srv_;
   ros::Timer timer_;
   ros::Timer tf_timer_;
 };

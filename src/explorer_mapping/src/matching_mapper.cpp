@@ -11,6 +11,13 @@ MatchingMapper::MatchingMapper(const MapperParams& map, const ScanMatcherParams&
 {
 }
 
+void MatchingMapper::reset()
+{
+  mapper_.reset();
+  motion_.reset();
+  correction_ = explorer_core::Pose2D{};
+}
+
 ScanUpdate MatchingMapper::addScan(double time, const explorer_core::Pose2D& odom_sensor_pose, const RangeScan& scan)
 {
   ScanUpdate u;

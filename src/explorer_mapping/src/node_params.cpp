@@ -21,6 +21,9 @@ bool MappingNodeParams::validate(std::string* why) const
   else if (scan_matching && !publish_map_to_odom)
     s << "scan_matching true needs publish_map_to_odom true (the matches are the map -> odom correction; "
          "with another source of map -> odom, turn scan_matching off)";
+  else if (!resume_dir.empty() && !publish_map_to_odom)
+    s << "resume_dir '" << resume_dir << "' needs publish_map_to_odom true (the resumed map -> odom is the "
+         "robot's last pose in the saved map; another source of map -> odom has its own map)";
   else if (!std::isfinite(map_to_odom_rate) || !(map_to_odom_rate > 0.0))
     s << "map_to_odom_rate " << map_to_odom_rate << " must be a positive number [Hz]";
   else if (!std::isfinite(transform_tolerance) || transform_tolerance < 0.0 ||

@@ -520,6 +520,69 @@ TEST(LogOddsMapper, AThinWallSkimmedByTheBeamsStaysAWall)
   EXPECT_GT(wall_free, 0) << "clearing up to every return no longer erases the wall: the test proves nothing";
 }
 
+TEST(LogOddsMapper, APriorMapExportsAsSavedAndNewScansCanOverturnIt)
+{
+  // The map of a first run: a room mapped from (1, 1) in a growing map.
+  MapperParams p = smallParams();
+  p.grow = true;
+  p.grow_margin = 1.0;
+  LogOddsMapper first(p);
+  for (int i = 0; i < 5; ++i)
+    first.integrate(Pose2D{1.0, 1.0, 0.0}, makeScan({2.0f, 0.6f, 3.0f, 0.6f}, 0.0, M_PI / 2));
+  const OccupancyGrid saved = first.exportGrid();
+
+  // A resumed run starts from it: every known cell exports as saved, whatever the lattice offset.
+  MapperParams q = p;
+  q.origin_x = -3.0;  // another initial box, so the prior must be placed, not copied
+  LogOddsMapper resumed(q);
+  std::string why;
+  long long dropped = -1;
+  ASSERT_TRUE(resumed.loadPrior(saved, &why, &dropped)) << why;
+  EXPECT_EQ(dropped, 0);
+  const OccupancyGrid back = resumed.exportGrid();
+  int known = 0;
+  for (int y = 0; y < saved.geometry.height; ++y)
+    for (int x = 0; x < saved.geometry.width; ++x)
+    {
+      const int8_t v = saved.at(x, y);
+      if (v == explorer_core::kUnknown)
+        continue;
+      ++known;
+      const double wx = saved.geometry.cellCenterX(x), wy = saved.geometry.cellCenterY(y);
+      const auto c = back.geometry.worldToCell(wx, wy);
+      ASSERT_TRUE(back.geometry.contains(c.x, c.y));
+      EXPECT_EQ(back.at(c.x, c.y), v) << "cell at (" << wx << ", " << wy << ")";
+    }
+  EXPECT_GT(known, 50);
+
+  // The prior's wall at x = 3 is not final: misses through it turn it free, as they would a scan's.
+  const auto wall = back.geometry.worldToCell(3.025, 1.0);
+  ASSERT_EQ(back.at(wall.x, wall.y), explorer_core::kOccupied);
+  int misses = 0;
+  for (; misses < 20 && resumed.valueAt(wall.x, wall.y) != explorer_core::kFree; ++misses)
+    resumed.integrate(Pose2D{1.0, 1.0, 0.0}, makeScan({3.0f}));
+  EXPECT_GT(misses, 3) << "a prior wall should not vanish in a few scans";
+  EXPECT_LT(misses, 20) << "a prior wall must not be final";
+
+  // Another resolution is refused, naming both, and changes nothing.
+  MapperParams r = p;
+  r.resolution = 0.1;
+  LogOddsMapper coarse(r);
+  const auto before = coarse.geometry();
+  EXPECT_FALSE(coarse.loadPrior(saved, &why));
+  EXPECT_NE(why.find("resolution 0.05"), std::string::npos) << why;
+  EXPECT_NE(why.find("0.1"), std::string::npos) << why;
+  EXPECT_EQ(coarse.geometry().width, before.width);
+  EXPECT_TRUE(coarse.dirtyBox().empty());
+
+  // Fixed bounds that hold only part of the prior: the rest is dropped and counted.
+  MapperParams f = smallParams();
+  f.width = 2.0;
+  LogOddsMapper fixed(f);
+  ASSERT_TRUE(fixed.loadPrior(saved, &why, &dropped)) << why;
+  EXPECT_GT(dropped, 0);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -19,6 +19,7 @@
 #include <mutex>
 #include <thread>
 
+#include "explorer_core/results_io.h"
 #include "explorer_msgs/ContactEvent.h"
 #include "explorer_msgs/SetRobotPose.h"
 #include "explorer_ros/conversions.h"
@@ -75,6 +76,24 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     readParams([&](const char* name, auto& value) { pnh.param(name, value, value); }, params_);
+    if (!params_.resume_dir.empty())
+    {
+      explorer_core::TimedPose last;
+      std::string error;
+      if (explorer_core::readResumePose(params_.resume_dir, last, error))
+      {
+        params_.start_x = last.pose.x;
+        params_.start_y = last.pose.y;
+        params_.start_yaw = last.pose.yaw;
+        params_.odom_origin = "start";
+        NODELET_INFO("sim: resuming from '%s': the robot starts at its last pose (%.2f, %.2f, %.2f rad), odometry "
+                     "at zero there",
+                     params_.resume_dir.c_str(), last.pose.x, last.pose.y, last.pose.yaw);
+      }
+      else
+        NODELET_ERROR("sim: cannot resume from '%s': %s; starting at start_x/start_y/start_yaw (%.2f, %.2f, %.2f)",
+                      params_.resume_dir.c_str(), error.c_str(), params_.start_x, params_.start_y, params_.start_yaw);
+    }
     const std::string why = params_.validate();
     if (!why.empty())
     {

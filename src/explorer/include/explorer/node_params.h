@@ -17,6 +17,9 @@ struct ExplorationNodeParams
   bool recovery{true};             ///< after a blocked goal, a short escape move first
   double checkpoint_period{30.0};  ///< [s] map + report written every period while exploring; 0: only at the end
   std::string results_dir;         ///< where the map and the report go (set by the launch file); empty: none
+  /// A results folder of an earlier run whose report this one continues (its times, path, distance
+  /// and counters; set by the launch file's resume); empty: a new report.
+  std::string resume_dir;
   std::string map_frame{explorer_core::defaultRobotProfile().map_frame};
   std::string base_frame{explorer_core::defaultRobotProfile().base_frame};
   double robot_radius{explorer_core::defaultRobotProfile().robot_radius};  ///< [m] for escape moves
@@ -31,6 +34,7 @@ struct ExplorationNodeParams
     get("recovery", recovery);
     get("checkpoint_period", checkpoint_period);
     get("results_dir", results_dir);
+    get("resume_dir", resume_dir);
     get("map_frame", map_frame);
     get("base_frame", base_frame);
     get("robot_radius", robot_radius);

@@ -13,6 +13,7 @@
   <arg name="end_on_done" default="true" doc="the launch ends once the results are plotted"/>
   <arg name="return_to_start" default="false"/>
   <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
+  <arg name="resume" default="" doc="a results folder to continue: its map is the mapper's prior, its report goes on"/>
 
   <node if="$(arg use_mapping)" pkg="nodelet" type="nodelet" name="mapping"
         args="load explorer_mapping/MappingNodelet manager" output="screen" required="true">
@@ -20,6 +21,7 @@
     <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
     <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
+    <param name="resume_dir" value="$(arg resume)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="frontiers" args="load explorer_frontiers/FrontierNodelet manager"
@@ -50,6 +52,7 @@
     <rosparam command="load" file="$(arg robot_profile)"/>
     <rosparam command="load" file="$(arg config_dir)/explorer.yaml"/>
     <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="resume_dir" value="$(arg resume)"/>
     <param name="max_time" value="$(arg max_time)"/>
     <param name="return_to_start" value="$(arg return_to_start)"/>
     <remap from="frontiers" to="/frontiers/frontiers"/>

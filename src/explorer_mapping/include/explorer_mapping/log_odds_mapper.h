@@ -186,6 +186,18 @@ public:
    */
   CellBox exportInto(explorer_core::OccupancyGrid& out);
 
+  /**
+   * Starts from a saved map (a resumed exploration): each occupied cell of `prior` is set to the
+   * log-odds halfway between log_odds_occupied and log_odds_max, each free cell halfway between
+   * log_odds_free and log_odds_min, so that it exports as it was saved and new scans can still
+   * overturn it (about 9 misses, or 6 hits, with the shipped values); unknown cells are left as
+   * they are. A cell of the prior goes to the cell holding its centre. The map grows to hold the
+   * prior; what lies beyond the fixed bounds or max_size is dropped and counted in `dropped`.
+   * False, changing nothing, with `why` naming both values when the prior's resolution is not
+   * params().resolution or the prior is not a valid grid.
+   */
+  bool loadPrior(const explorer_core::OccupancyGrid& prior, std::string* why = nullptr, long long* dropped = nullptr);
+
   /// Forgets everything: back to the initial bounds, all cells unknown.
   void reset();
 

@@ -47,8 +47,14 @@ public:
    */
   ScanUpdate addScan(double time, const explorer_core::Pose2D& odom_sensor_pose, const RangeScan& scan);
 
-  /// The map <- odom transform: identity until the first match.
+  /// The map <- odom transform: identity (or what setCorrection() gave) until the first match.
   const explorer_core::Pose2D& correction() const { return correction_; }
+  /// The map <- odom transform to start from: for a resumed run, the robot's pose in the saved map
+  /// (its odometry restarted at zero there).
+  void setCorrection(const explorer_core::Pose2D& correction) { correction_ = correction; }
+
+  /// Forgets the map, the motion filter's last pose and the correction (back to identity).
+  void reset();
 
   LogOddsMapper& mapper() { return mapper_; }
   const LogOddsMapper& mapper() const { return mapper_; }

@@ -27,6 +27,10 @@ struct MappingNodeParams
   double map_rate{2.0};           ///< /map and map_metadata publications per second [Hz], when changed
   int scan_queue_size{100};       ///< scans held while waiting for tf (bag playback bursts)
   std::string save_path{"map"};   ///< default base path of ~save_map (<path>.pgm + <path>.yaml)
+  /// A results folder of an earlier exploration to continue: its map.yaml is the prior map, and
+  /// map -> odom starts at the last pose of its path.csv (where the robot stood, its odometry
+  /// restarted at zero). Needs publish_map_to_odom. Empty: start with an empty map.
+  std::string resume_dir;
 
   bool validate(std::string* why = nullptr) const;
 };
@@ -44,6 +48,7 @@ void readParams(Get&& get, MappingNodeParams& p)
   get("map_rate", p.map_rate);
   get("scan_queue_size", p.scan_queue_size);
   get("save_path", p.save_path);
+  get("resume_dir", p.resume_dir);
 }
 
 }  // namespace explorer_mapping

@@ -19,6 +19,10 @@ struct SimulatorParams
   double start_x{0.0};             ///< start pose, world frame [m]
   double start_y{0.0};             ///< [m]
   double start_yaw{0.0};           ///< [rad]
+  /// A results folder of an earlier exploration to continue (set by the launch file): the robot
+  /// starts at the last pose of its path.csv instead of start_x/y/yaw, with its odometry at zero
+  /// there, as a real robot's restarted odometry (the mapper's map -> odom carries the pose).
+  std::string resume_dir;
 
   // Robot (profile keys; defaults: explorer_core::RobotProfile)
   double robot_radius{explorer_core::defaultRobotProfile().robot_radius};  ///< collision disc [m]
@@ -110,6 +114,7 @@ void readParams(Get&& get, SimulatorParams& p)
   get("start_x", p.start_x);
   get("start_y", p.start_y);
   get("start_yaw", p.start_yaw);
+  get("resume_dir", p.resume_dir);
   get("robot_radius", p.robot_radius);
   get("max_linear_velocity", p.max_linear_velocity);
   get("max_angular_velocity", p.max_angular_velocity);

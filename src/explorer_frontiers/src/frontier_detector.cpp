@@ -981,6 +981,28 @@ void FrontierDetector::placeViewpoint(Frontier& f)
     found = (test(visited_, mb) && test(clear_, mb)) || nearestReachableClear(f.median_cell, r, best);
   }
   if (!found)
+  {
+    // Nothing reachable near the median cell, but the frontier may be reachable where it begins:
+    // a room seen at a slant through a door is known as a wedge that starts in the door, as wide
+    // as the door, and soon narrower than the robot (doors_a, seed 3, completed at 0.76 of the
+    // seeable area with such a frontier called unreachable). Its cells in the door are reachable.
+    // The reachable frontier cell nearest to the median cell is the viewpoint then.
+    long best_d2 = -1;
+    for (const Cell& c : f.cells)
+    {
+      const std::size_t b = bit(c.x, c.y);
+      if (!test(visited_, b) || !test(clear_, b))
+        continue;
+      const long dx = c.x - f.median_cell.x, dy = c.y - f.median_cell.y;
+      if (best_d2 < 0 || dx * dx + dy * dy < best_d2)
+      {
+        best_d2 = dx * dx + dy * dy;
+        best = c;
+      }
+    }
+    found = best_d2 >= 0;
+  }
+  if (!found)
     return;  // unreachable
   // A viewpoint without room around it (the slot beside a desk whose side is unseen) is looked
   // into from where the robot has room, when such a place sees it.

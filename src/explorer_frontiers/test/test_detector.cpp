@@ -376,6 +376,43 @@ TEST(Viewpoints, UnreachableMedianMovesToNearestReachableCell)
   EXPECT_TRUE(moved);
 }
 
+TEST(Viewpoints, ARoomSeenAtASlantThroughADoorIsReachableInTheDoor)
+{
+  // A room seen through a door at a slant is known as a wedge that starts in the door and soon
+  // narrows below what the robot can pass: here a pocket just beyond the door, then a diagonal
+  // strip one cell wide, up and away (its diagonal steps have unknown side cells). The strip's
+  // cells and the pocket's make one frontier whose median cell lies far up the strip, more than
+  // viewpoint_search_radius from any reachable cell (doors_a, seed 3, completed at 0.76 of the
+  // seeable area with such a frontier unreachable). Its cells in the pocket are reachable.
+  OccupancyGrid g = makeGrid(80, 60, kUnknown);
+  fillRect(g, 0, 0, 29, 59, kOccupied);
+  fillRect(g, 1, 1, 27, 58, kFree);   // the robot's room
+  fillRect(g, 28, 10, 29, 14, kFree); // the door in the wall x = 28..29
+  fillRect(g, 30, 10, 31, 14, kFree); // the pocket beyond it
+  for (int k = 0; k < 40; ++k)
+    g.at(32 + k, 14 + k) = kFree;  // the strip, 5.6 m long
+  FrontierParams p = smallRobot();
+  FrontierDetector d(p);
+  std::vector<Frontier> fs;
+  std::string err;
+  ASSERT_TRUE(d.detect(g, fs, err)) << err;
+  ASSERT_EQ(d.computeReachability(at(g, 10, 12), fs, err), ReachStatus::kOk) << err;
+  const Frontier* wedge = nullptr;
+  for (const Frontier& f : fs)
+    if (f.size() >= 40)
+      wedge = &f;
+  ASSERT_NE(wedge, nullptr) << fs.size() << " frontiers, none with the strip";
+  ASSERT_GT(wedge->median_cell.x, 32 + 10) << "the median cell should lie up the strip, beyond the search radius";
+  EXPECT_FALSE(d.isClear(wedge->median_cell) && d.pathDistance(wedge->median_cell) >= 0.0)
+      << "the strip must be cut off for the robot, or the test proves nothing";
+  EXPECT_TRUE(wedge->reachable);
+  // The pocket, or the strip's first cell beside it: where the frontier begins.
+  EXPECT_LE(wedge->viewpoint_cell.x, 32) << "the viewpoint should be where the frontier begins";
+  EXPECT_TRUE(d.isClear(wedge->viewpoint_cell));
+  EXPECT_GE(d.pathDistance(wedge->viewpoint_cell), 0.0);
+  EXPECT_NEAR(wedge->path_distance, d.pathDistance(wedge->viewpoint_cell), 1e-9);
+}
+
 /// Whether every cell within `radius` of cell c is free (the test's own reading of "roomy").
 bool allFreeWithin(const OccupancyGrid& g, const Cell& c, double radius)
 {

@@ -69,6 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_test_nodelet test/planner_nodelet.test test/test_planner_nodelet.cpp)
   target_link_libraries(${PROJECT_NAME}_test_nodelet ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_nodelet ${PROJECT_NAME}_nodelet)
+  add_rostest(test/planner_time_jump.test DEPENDENCIES ${PROJECT_NAME}_test_nodelet)
   # End to end with explorer_sim and explorer_controller (test dependencies).
   add_rostest_gtest(${PROJECT_NAME}_test_sim test/planner_sim.test test/test_planner_sim.cpp)
   target_link_libraries(${PROJECT_NAME}_test_sim ${catkin_LIBRARIES})

@@ -28,6 +28,7 @@
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>explorer_sim</test_depend>
   <test_depend>explorer_controller</test_depend>
 

@@ -7,8 +7,12 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 
+#include <atomic>
 #include <cmath>
+#include <functional>
+#include <thread>
 
 namespace
 {
@@ -263,6 +267,77 @@ TEST_F(PlannerNodeletTest, MapsThatMoveGrowOrAreMalformed)
     srv = callPlan(req);
   }
   EXPECT_EQ(srv.response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID);
+}
+
+TEST_F(PlannerNodeletTest, WhenTheClockGoesBackTheActiveGoalStillEnds)
+{
+  // planner_time_jump.test: under /use_sim_time, this node's clock runs with wall time from 100 s
+  // and goes back 90 s in the middle of a goal, as `rosbag play -l` or a restarted simulator does.
+  // The controller's REACHED, stamped with the new time, still ends the goal: a status names its
+  // path by the path's stamp, not by the clock.
+  ASSERT_TRUE(ros::Time::isSimTime()) << "run by planner_time_jump.test, with /use_sim_time true";
+  ros::Publisher clock_pub = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  std::atomic<double> base{100.0};
+  std::atomic<double> since{ros::WallTime::now().toSec()};
+  std::atomic<bool> ticking{true};
+  std::thread ticker([&] {
+    while (ticking && ros::ok())
+    {
+      rosgraph_msgs::Clock c;
+      c.clock = ros::Time(base + (ros::WallTime::now().toSec() - since));
+      clock_pub.publish(c);
+      ros::WallDuration(0.01).sleep();
+    }
+  });
+  struct Stop
+  {
+    std::atomic<bool>& ticking;
+    std::thread& ticker;
+    ~Stop()
+    {
+      ticking = false;
+      ticker.join();
+    }
+  } stop{ticking, ticker};
+  auto waitWall = [](double seconds, const std::function<bool()>& done) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!done() && ros::WallTime::now() < deadline)
+      ros::WallDuration(0.05).sleep();
+    return done();
+  };
+  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> ac(nh_, "move_base", true);
+  ASSERT_TRUE(waitWall(30.0, [&] { return ac.isServerConnected(); }));
+  explorer_msgs::PlanPath::Request probe;
+  probe.goal = pose(2.0, 1.0, 0.0);
+  ASSERT_EQ(callPlan(probe).response.status, explorer_msgs::PlanPath::Request::SUCCESS);
+
+  // A goal around the wall; its path is stamped near 100 s.
+  move_base_msgs::MoveBaseGoal goal;
+  goal.target_pose = pose(5.0, 1.0, 0.0);
+  ac.sendGoal(goal);
+  ASSERT_TRUE(waitWall(20.0, [&] { return !last_path_.poses.empty(); })) << "no path for the first goal";
+  const ros::Time first = last_path_.header.stamp;
+  EXPECT_GT(first.toSec(), 99.0);
+
+  // The clock goes back to 10 s while the goal is active.
+  base = 10.0;
+  since = ros::WallTime::now().toSec();
+  ros::WallDuration(0.5).sleep();
+  explorer_msgs::ControllerStatus status;
+  status.path_stamp = first;
+  status.state = explorer_msgs::ControllerStatus::REACHED;
+  EXPECT_TRUE(waitWall(10.0, [&] {
+    status.header.stamp = ros::Time::now();
+    status_pub_.publish(status);
+    return ac.getState().isDone();
+  }));
+  EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << ac.getState().getText();
+  EXPECT_LT(ros::Time::now().toSec(), 50.0) << "the clock did not go back";
+  EXPECT_EQ(callPlan(probe).response.status, explorer_msgs::PlanPath::Request::SUCCESS) << "~plan after the jump";
+
+  // Not covered yet: a move_base goal sent after the jump. actionlib's SimpleActionServer recalls
+  // it ("canceled because another goal was received") while its stamp is older than the last
+  // goal's, i.e. until the clock passes 100 s again (docs/RELIABILITY.md, "Not done yet").
 }
 }  // namespace
 

@@ -7,30 +7,16 @@
 #include <unistd.h>
 
 #include "explorer_core/map_io.h"
+#include "temp_dir_test.h"
 
 using explorer_core::LoadedMap;
 using explorer_core::OccupancyThresholds;
 
 namespace
 {
-class MapIoTest : public ::testing::Test
+class MapIoTest : public explorer_core_test::TempDirTest
 {
 protected:
-  void SetUp() override
-  {
-    char tmpl[] = "/tmp/explorer_core_map_io_XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
-
-  std::string write(const std::string& name, const std::string& text)
-  {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  }
-
   /// A 3x2 image: top row 0 (black), 205 (grey), 254 (white); bottom row 254, 254, 128.
   std::string writeImage(const std::string& name)
   {
@@ -51,7 +37,6 @@ protected:
            "occupied_thresh: 0.65\nfree_thresh: 0.196\n" + extra;
   }
 
-  std::string dir_;
 };
 }  // namespace
 

@@ -7,31 +7,13 @@
 #include <unistd.h>
 
 #include "explorer_core/results_io.h"
+#include "temp_dir_test.h"
 
 using explorer_core::TimedPose;
 
 namespace
 {
-class ResultsIoTest : public ::testing::Test
-{
-protected:
-  void SetUp() override
-  {
-    char tmpl[] = "/tmp/explorer_core_results_io_XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
-
-  std::string write(const std::string& name, const std::string& text)
-  {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  }
-
-  std::string dir_;
-};
+using ResultsIoTest = explorer_core_test::TempDirTest;
 
 TEST_F(ResultsIoTest, APathReadsBackAsWritten)
 {

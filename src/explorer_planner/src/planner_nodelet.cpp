@@ -119,46 +119,13 @@ private:
     plan_srv_ = pnh.advertiseService("plan", &PlannerNodelet::onPlanService, this);
     // Goal callback, no execute thread; the navigation state is shared with the planning worker
     // under mutex_.
-    makeActionServer();
-    clock_timer_ = nh.createWallTimer(ros::WallDuration(0.2), &PlannerNodelet::onClockCheck, this);
-    NODELET_INFO("planner: ready (turning_radius %.2f m, clearance %.3f m, %d iterations / %.2f s, frames %s -> %s)",
-                 params.turning_radius, params.clearance(), params.max_iterations, params.time_budget,
-                 node_.map_frame.c_str(), node_.base_frame.c_str());
-  }
-
-  void makeActionServer()
-  {
-    action_ = std::make_unique<ActionServer>(getNodeHandle(), kActionName, false);
+    action_ = std::make_unique<ActionServer>(nh, kActionName, false);
     action_->registerGoalCallback([this] { onActionGoal(); });
     action_->registerPreemptCallback([this] { onActionPreempt(); });
     action_->start();
-  }
-
-  /**
-   * actionlib's SimpleActionServer takes a new goal only when its stamp is not older than the last
-   * goal's. After the clock goes back (`rosbag play -l`, a restarted simulator) it would recall
-   * every new goal until the clock passed the old stamps. So the server is made anew then, as soon
-   * as no goal is active or waiting. On the nodelet's callback queue, like the server's callbacks.
-   */
-  void onClockCheck(const ros::WallTimerEvent&)
-  {
-    const ros::Time now = ros::Time::now();
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!last_clock_.isZero() && now + ros::Duration(1.0) < last_clock_)
-    {
-      NODELET_WARN("planner: time jumped back %.1f s, to %.1f s: the move_base action server is made anew once "
-                   "no goal is active (it would refuse goals older than the last one's)",
-                   (last_clock_ - now).toSec(), now.toSec());
-      remake_action_ = true;
-    }
-    last_clock_ = now;
-    if (remake_action_ && !action_->isActive() && !action_->isNewGoalAvailable())
-    {
-      action_->shutdown();
-      makeActionServer();
-      remake_action_ = false;
-      NODELET_INFO("planner: move_base action server made anew after the clock went back");
-    }
+    NODELET_INFO("planner: ready (turning_radius %.2f m, clearance %.3f m, %d iterations / %.2f s, frames %s -> %s)",
+                 params.turning_radius, params.clearance(), params.max_iterations, params.time_budget,
+                 node_.map_frame.c_str(), node_.base_frame.c_str());
   }
 
   // ---- inputs ----------------------------------------------------------------------------------
@@ -586,9 +553,6 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<ActionServer> action_;
-  ros::WallTimer clock_timer_;  ///< onClockCheck
-  ros::Time last_clock_;        ///< the clock at the last check (guarded by mutex_)
-  bool remake_action_{false};   ///< the clock went back: a new action server once idle (mutex_)
   ros::Publisher path_pub_, tree_pub_, stats_pub_, result_pub_;
   ros::Subscriber map_sub_, simple_goal_sub_, status_sub_;
   ros::ServiceServer plan_srv_;

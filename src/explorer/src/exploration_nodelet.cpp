@@ -322,10 +322,7 @@ private:
       report_ = ExplorationReport();
       resumed_start_.reset();
       plans_ = 0;
-      explorer_msgs::BlacklistGoal clear;
-      clear.request.radius = 0.0;  // everything
-      clear.request.clear = true;
-      if (!blacklist_client_.call(clear) || !clear.response.success)
+      if (!clearFrontierBlacklist())
         NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist for the new exploration");
     }
     running_ = true;
@@ -551,6 +548,15 @@ private:
     }
   }
 
+  /// Asks the frontier node to forget every blacklist entry; false when it did not.
+  bool clearFrontierBlacklist()
+  {
+    explorer_msgs::BlacklistGoal srv;
+    srv.request.radius = 0.0;  // everything
+    srv.request.clear = true;
+    return blacklist_client_.call(srv) && srv.response.success;
+  }
+
   void apply(const LoopCommand& cmd)
   {
     for (const auto& b : cmd.blacklist)
@@ -577,11 +583,8 @@ private:
     }
     if (cmd.clear_blacklist_all)
     {
-      explorer_msgs::BlacklistGoal srv;
-      srv.request.radius = 0.0;  // everything
-      srv.request.clear = true;
       NODELET_WARN("explorer: only blacklisted frontiers are left: trying them again");
-      if (!blacklist_client_.call(srv) || !srv.response.success)
+      if (!clearFrontierBlacklist())
         NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist");
     }
     if (cmd.send_goal)

@@ -762,22 +762,51 @@ std::string fmtPose(const Pose2D& p)
   return s.str();
 }
 
-/// Why a pose is refused, or empty when it is valid.
-std::string poseProblem(const ValidityRule& rule, const Pose2D& p, double required)
+/// What is wrong with a pose as a start or goal under `rule`.
+enum class PoseIssue
+{
+  kNone,
+  kNotFinite,
+  kOutsideMap,
+  kInObstacle,
+  kInUnknown,  ///< unknown cells that unknown_policy forbids
+  kTooClose    ///< known free, but nearer an obstacle than the rule's clearance
+};
+
+PoseIssue poseIssue(const ValidityRule& rule, const Pose2D& p)
 {
   const auto& g = rule.map().geometry();
   if (!explorer_core::isFinite(p))
-    return "is not finite";
+    return PoseIssue::kNotFinite;
   if (!g.containsWorld(p.x, p.y))
+    return PoseIssue::kOutsideMap;
+  const Cell c = g.worldToCell(p.x, p.y);
+  if (rule.map().obstacle(c.x, c.y))
+    return PoseIssue::kInObstacle;
+  if (rule.valid(p.x, p.y))
+    return PoseIssue::kNone;
+  if (rule.map().unknown(c.x, c.y) && rule.margin(p.x, p.y) == -std::numeric_limits<double>::infinity())
+    return PoseIssue::kInUnknown;
+  return PoseIssue::kTooClose;
+}
+
+/// Why a pose is refused, or empty when it is valid.
+std::string poseProblem(const ValidityRule& rule, const Pose2D& p, double required)
+{
+  const PoseIssue issue = poseIssue(rule, p);
+  if (issue == PoseIssue::kNone)
+    return "";
+  if (issue == PoseIssue::kNotFinite)
+    return "is not finite";
+  const auto& g = rule.map().geometry();
+  if (issue == PoseIssue::kOutsideMap)
     return "is outside the map (" + g.describe() + ")";
   const Cell c = g.worldToCell(p.x, p.y);
   std::ostringstream s;
   s << "(cell " << c.x << "," << c.y << ")";
-  if (rule.map().obstacle(c.x, c.y))
+  if (issue == PoseIssue::kInObstacle)
     return "is inside an obstacle " + s.str();
-  if (rule.valid(p.x, p.y))
-    return "";
-  if (rule.map().unknown(c.x, c.y) && rule.margin(p.x, p.y) == -std::numeric_limits<double>::infinity())
+  if (issue == PoseIssue::kInUnknown)
     return "is in unknown space, which unknown_policy forbids " + s.str();
   s.precision(3);
   s << ": clearance " << rule.map().clearance(c.x, c.y) << " m < " << required << " m";
@@ -869,12 +898,19 @@ PlanResult DubinsPlanner::plan(const PlanRequest& req) const
   if (!(params_.narrow_safety_margin < params_.safety_margin))
     return first;
   // A passage too narrow for the full margin gets the second try (NO_SOLUTION), and so does a long
-  // detour around one (a path much longer than the lower bound). A goal or a start too close to an
-  // obstacle keeps its typed refusal (goal_search_radius and start_escape_radius handle those).
+  // detour around one (a path much longer than the lower bound), and a goal inside such a passage
+  // (GOAL_INVALID: too close to an obstacle for the full margin, with no position that keeps it
+  // within goal_search_radius; the frontier detector calls it reachable with the narrow margin).
+  // A goal inside an obstacle, in forbidden unknown space or off the map keeps its refusal, and so
+  // does a start too close to an obstacle (start_escape_radius handles it).
   const double ratio = params_.narrow_detour_ratio;
   const bool detour = first.status == PlanStatus::kSuccess && ratio > 0.0 &&
                       first.stats.final_length > ratio * first.stats.lower_bound;
-  if (first.status != PlanStatus::kNoSolution && !detour)
+  bool goal_too_close = false;
+  if (first.status == PlanStatus::kGoalInvalid)
+    if (const auto map = this->map())
+      goal_too_close = poseIssue(ValidityRule(*map, params_, req.start), req.goal) == PoseIssue::kTooClose;
+  if (first.status != PlanStatus::kNoSolution && !goal_too_close && !detour)
     return first;
   PlannerParams narrow = params_;
   narrow.safety_margin = params_.narrow_safety_margin;

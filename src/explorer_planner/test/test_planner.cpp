@@ -783,6 +783,49 @@ TEST(DubinsPlanner, ANarrowDoorIsPassedWithTheNarrowMarginOnly)
   EXPECT_DOUBLE_EQ(r.safety_margin, wide.params().safety_margin);
 }
 
+// A goal inside a passage too narrow for the full margin (a 0.5 m corridor 2 m long: 0.275 m from
+// the walls' cell centres, 0.277 m needed, nothing better within goal_search_radius) was refused as
+// GOAL_INVALID, although the frontier detector calls it reachable and a path through the same
+// corridor would have been planned with the narrow margin. It gets the narrow margin too.
+TEST(DubinsPlanner, AGoalInsideANarrowPassageIsReachedWithTheNarrowMargin)
+{
+  OccupancyGrid grid = emptyGrid(8, 6);
+  addBorder(grid);
+  fillRect(grid, 3.0, 0.0, 5.0, 2.75);
+  fillRect(grid, 3.0, 3.25, 5.0, 6.0);
+  PlanRequest req;
+  req.start = {1.5, 3.0, 0.0};
+  req.goal = {4.0, 3.0, 0.0};
+  req.use_goal_heading = false;
+  PlannerParams p = testParams(1);
+  p.max_iterations = 5000;
+  p.goal_search_radius = 0.3;
+  DubinsPlanner planner(p);
+  planner.setMap(grid);
+  const PlanResult r = planner.plan(req);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_DOUBLE_EQ(r.safety_margin, p.narrow_safety_margin);
+  EXPECT_NE(r.message.find("narrow passage"), std::string::npos) << r.message;
+  EXPECT_EQ(planner.firstBlockedIndex(r.path, r.path.front(), 0, r.safety_margin), -1);
+  EXPECT_LE(std::hypot(r.path.back().x - req.goal.x, r.path.back().y - req.goal.y), p.goal_tolerance + 1e-9);
+
+  // Without the second try it is refused, as before; and a goal closer to a wall than even the
+  // narrow margin allows is refused with the full margin's message and the narrow try's.
+  PlannerParams strict = p;
+  strict.narrow_safety_margin = strict.safety_margin;
+  DubinsPlanner refusing(strict);
+  refusing.setMap(grid);
+  EXPECT_EQ(refusing.plan(req).status, PlanStatus::kGoalInvalid);
+  req.goal = {4.0, 2.9, 0.0};  // 0.175 m from the cell centres of the lower wall
+  PlannerParams nosearch = p;
+  nosearch.goal_search_radius = 0.0;  // (with the search it moves to the corridor's middle)
+  DubinsPlanner exact(nosearch);
+  exact.setMap(grid);
+  const PlanResult tight = exact.plan(req);
+  EXPECT_EQ(tight.status, PlanStatus::kGoalInvalid) << tight.message;
+  EXPECT_NE(tight.message.find("(keeping narrow_safety_margin:"), std::string::npos) << tight.message;
+}
+
 TEST(DubinsPlanner, AGoalCutOffOnTheGridFailsWithoutRunningRrtStar)
 {
   // The narrow door, closed to the full margin on the grid: the full-margin try ends before RRT*

@@ -9,8 +9,9 @@
 // Action      move_base (move_base_msgs/MoveBaseAction): plan, publish ~path, replan when the map
 //             blocks the path, succeed on the controller's REACHED, abort with a typed text otherwise.
 //             A new goal replaces the current one without stopping the robot; queries are planned
-//             on a worker thread (NavigationSession holds the state machine).
-#include <actionlib/server/simple_action_server.h>
+//             on a worker thread (NavigationSession holds the state machine). The last goal
+//             received is the current one, whatever its stamp (see onActionGoal).
+#include <actionlib/server/action_server.h>
 #include <boost/make_shared.hpp>
 #include <explorer_msgs/ControllerStatus.h>
 #include <explorer_msgs/NavigationResult.h>
@@ -69,13 +70,16 @@ public:
     if (worker_.joinable())
       worker_.join();
     getNodeHandle().getCallbackQueue()->removeByID(reinterpret_cast<uint64_t>(this));  // results not carried out
-    if (action_)
-      action_->shutdown();
+    if (actionActive())
+      action_goal_.setAborted(move_base_msgs::MoveBaseResult(), "ABORTED: the planner is shutting down");
+    action_goal_ = ActionGoal();
+    action_.reset();
     setOmplLogSink(nullptr);  // the sink refers to this nodelet
   }
 
 private:
-  using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+  using ActionServer = actionlib::ActionServer<move_base_msgs::MoveBaseAction>;
+  using ActionGoal = ActionServer::GoalHandle;
 
   void onInit() override
   {
@@ -117,11 +121,11 @@ private:
     simple_goal_sub_ = nh.subscribe(kSimpleGoalTopic, kQueue, &PlannerNodelet::onSimpleGoal, this);
     status_sub_ = nh.subscribe(kControllerStatusTopic, 10, &PlannerNodelet::onControllerStatus, this);
     plan_srv_ = pnh.advertiseService("plan", &PlannerNodelet::onPlanService, this);
-    // Goal callback, no execute thread; the navigation state is shared with the planning worker
-    // under mutex_.
-    action_ = std::make_unique<ActionServer>(nh, kActionName, false);
-    action_->registerGoalCallback([this] { onActionGoal(); });
-    action_->registerPreemptCallback([this] { onActionPreempt(); });
+    // Goal and cancel callbacks on this nodelet's queue, no execute thread; the navigation state is
+    // shared with the planning worker under mutex_. The plain ActionServer calls them without its
+    // lock held.
+    action_ = std::make_unique<ActionServer>(
+        nh, kActionName, [this](ActionGoal g) { onActionGoal(g); }, [this](ActionGoal g) { onActionCancel(g); }, false);
     action_->start();
     NODELET_INFO("planner: ready (turning_radius %.2f m, clearance %.3f m, %d iterations / %.2f s, frames %s -> %s)",
                  params.turning_radius, params.clearance(), params.max_iterations, params.time_budget,
@@ -175,48 +179,63 @@ private:
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    if (action_->isActive())
-      action_->setAborted(move_base_msgs::MoveBaseResult(), "PREEMPTED: by a goal on move_base_simple/goal");
+    if (actionActive())
+      action_goal_.setAborted(move_base_msgs::MoveBaseResult(), "PREEMPTED: by a goal on move_base_simple/goal");
     startNavigation(goal, msg->header.stamp, false);
   }
 
-  void onActionGoal()
+  /// The last goal received is the current one, whatever its stamp. actionlib's SimpleActionServer
+  /// recalled a goal whose stamp was older than the last goal's; after the clock went back
+  /// (`rosbag play -l`, a restarted simulator) that was every goal until the clock passed the last
+  /// stamp again. Callbacks of one nodelet run one at a time, in the order the goals arrived.
+  void onActionGoal(ActionGoal handle)
   {
-    const auto goal_msg = action_->acceptNewGoal();
     std::lock_guard<std::mutex> lock(mutex_);
+    if (actionActive())
+      action_goal_.setCanceled(move_base_msgs::MoveBaseResult(), "PREEMPTED: by a new move_base goal");
+    handle.setAccepted();
+    action_goal_ = handle;
+    const auto goal_msg = handle.getGoal();
     const ros::Time stamp = goal_msg->target_pose.header.stamp;
-    if (action_->isPreemptRequested())
-    {
-      // Cancelled before it was taken: it never ran.
-      publishResult(GoalInfo{0, stamp, true}, NavCode::kCanceled, "canceled before it started");
-      action_->setPreempted(move_base_msgs::MoveBaseResult(), "CANCELED: before it started");
-      apply(session_.cancel(NavCode::kPreempted, "preempted by a goal that was cancelled"));
-      return;
-    }
     explorer_core::Pose2D goal;
     std::string error;
     if (!goalInMap(goal_msg->target_pose, goal, error))
     {
-      // The previous goal (if any) was replaced by this one, which cannot be driven to: stop.
-      apply(session_.cancel(NavCode::kPreempted, "preempted by an invalid goal"));
+      // The previous goal (if any) was replaced by this one, which cannot be driven to: stop. The
+      // new goal is current first, so that the previous one's end does not touch the new handle.
+      previous_ = current_;
       current_ = GoalInfo{++goal_counter_, stamp, true};
+      apply(session_.cancel(NavCode::kPreempted, "preempted by an invalid goal"));
       endGoal(current_, NavCode::kGoalInvalid, error);
       return;
     }
     startNavigation(goal, stamp, true);
   }
 
-  void onActionPreempt()
+  /// A cancel request for an accepted goal (actionlib passes on those of goals still active only).
+  /// A new goal replacing the current one does not come here: onActionGoal hands over without
+  /// stopping the robot.
+  void onActionCancel(ActionGoal handle)
   {
-    // A new goal replacing the current one also arrives here first; its goal callback hands over
-    // without stopping the robot.
-    if (action_->isNewGoalAvailable())
-      return;
     std::lock_guard<std::mutex> lock(mutex_);
-    if (session_.active())
+    if (!(handle == action_goal_))
+    {
+      handle.setCanceled(move_base_msgs::MoveBaseResult(), "CANCELED: by the client (not the current goal)");
+      return;
+    }
+    if (session_.active() && current_.from_action)
       apply(session_.cancel(NavCode::kCanceled, "canceled by the client"));
-    else if (action_->isActive())
-      action_->setPreempted(move_base_msgs::MoveBaseResult(), "CANCELED: by the client");
+    if (actionActive())  // nothing was driving it (e.g. it ended a moment ago): it ends here
+      action_goal_.setCanceled(move_base_msgs::MoveBaseResult(), "CANCELED: by the client");
+  }
+
+  /// The current action goal is accepted and not ended yet.
+  bool actionActive() const
+  {
+    if (!action_goal_.isValid())
+      return false;
+    const auto status = action_goal_.getGoalStatus().status;
+    return status == actionlib_msgs::GoalStatus::ACTIVE || status == actionlib_msgs::GoalStatus::PREEMPTING;
   }
 
   void onControllerStatus(const explorer_msgs::ControllerStatus::ConstPtr& msg)
@@ -224,7 +243,7 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     if (!session_.active())
       return;
-    if (action_->isActive())
+    if (actionActive() && current_.from_action)
     {
       move_base_msgs::MoveBaseFeedback feedback;
       explorer_core::Pose2D robot;
@@ -233,7 +252,7 @@ private:
         feedback.base_position.header.frame_id = node_.map_frame;
         feedback.base_position.header.stamp = ros::Time::now();
         feedback.base_position.pose = explorer_ros::toRos(robot);
-        action_->publishFeedback(feedback);
+        action_goal_.publishFeedback(feedback);
       }
     }
     // A status belongs to the path whose stamp it carries; any other path's says nothing here.
@@ -367,15 +386,15 @@ private:
   {
     const std::string text = std::string(toString(code)) + ": " + message;
     publishResult(goal, code, message);
-    if (goal.from_action && goal.id == current_.id && action_->isActive())
+    if (goal.from_action && goal.id == current_.id && actionActive())
     {
       move_base_msgs::MoveBaseResult result;
       if (code == NavCode::kSucceeded)
-        action_->setSucceeded(result, text);
+        action_goal_.setSucceeded(result, text);
       else if (code == NavCode::kCanceled || code == NavCode::kPreempted)
-        action_->setPreempted(result, text);
+        action_goal_.setCanceled(result, text);  // PREEMPTED to the client
       else
-        action_->setAborted(result, text);
+        action_goal_.setAborted(result, text);
     }
     if (code == NavCode::kSucceeded || code == NavCode::kPreempted || code == NavCode::kCanceled)
       NODELET_INFO("planner: goal %s", text.c_str());
@@ -410,11 +429,11 @@ private:
         job_ = Job();
       }
       auto r = std::make_shared<const PlanResult>(planner_->plan(job.request));
-      // The result is carried out on the nodelet's callback queue, like every other event: the
-      // action server calls our goal and preempt callbacks with its own lock held, and they take
-      // mutex_; ending an action goal under mutex_ from this thread took the two locks the other
-      // way round (a deadlock: the TSan pass's lock-order inversion, and a planner that went
-      // silent in thin_walls seed 3 after two goals 0.5 s apart).
+      // The result is carried out on the nodelet's callback queue, like every other event, so
+      // that one thread at a time touches the session and the action's goal handles. (With
+      // actionlib's SimpleActionServer, which called our callbacks with its own lock held, ending
+      // an action goal under mutex_ from this thread took the two locks the other way round: the
+      // TSan pass's lock-order inversion, and a planner that went silent in thin_walls seed 3.)
       const uint64_t id = job.id;
       getNodeHandle().getCallbackQueue()->addCallback(
           boost::make_shared<QueuedCall>([this, id, r] {
@@ -553,6 +572,7 @@ private:
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<ActionServer> action_;
+  ActionGoal action_goal_;  ///< the last move_base goal accepted (guarded by mutex_)
   ros::Publisher path_pub_, tree_pub_, stats_pub_, result_pub_;
   ros::Subscriber map_sub_, simple_goal_sub_, status_sub_;
   ros::ServiceServer plan_srv_;

@@ -269,7 +269,7 @@ TEST_F(PlannerNodeletTest, MapsThatMoveGrowOrAreMalformed)
   EXPECT_EQ(srv.response.status, explorer_msgs::PlanPath::Request::GOAL_INVALID);
 }
 
-TEST_F(PlannerNodeletTest, WhenTheClockGoesBackTheActiveGoalStillEnds)
+TEST_F(PlannerNodeletTest, WhenTheClockGoesBackGoalsStillEndAndNewOnesAreTaken)
 {
   // planner_time_jump.test: under /use_sim_time, this node's clock runs with wall time from 100 s
   // and goes back 90 s in the middle of a goal, as `rosbag play -l` or a restarted simulator does.
@@ -335,9 +335,26 @@ TEST_F(PlannerNodeletTest, WhenTheClockGoesBackTheActiveGoalStillEnds)
   EXPECT_LT(ros::Time::now().toSec(), 50.0) << "the clock did not go back";
   EXPECT_EQ(callPlan(probe).response.status, explorer_msgs::PlanPath::Request::SUCCESS) << "~plan after the jump";
 
-  // Not covered yet: a move_base goal sent after the jump. actionlib's SimpleActionServer recalls
-  // it ("canceled because another goal was received") while its stamp is older than the last
-  // goal's, i.e. until the clock passes 100 s again (docs/RELIABILITY.md, "Not done yet").
+  // A goal after the jump: its stamp (about 11 s) is older than the first goal's (100 s).
+  // actionlib's SimpleActionServer recalled such a goal ("canceled because another goal was
+  // received") until the clock passed 100 s again; the planner takes the last goal received. The
+  // new path is stamped after the first one's (the controller tells paths apart by their stamps).
+  goal.target_pose = pose(2.0, 3.5, 0.0);
+  ac.sendGoal(goal);
+  ASSERT_TRUE(waitWall(20.0, [&] { return !last_path_.poses.empty() && last_path_.header.stamp != first; }))
+      << "no path for the goal after the jump; action state " << ac.getState().toString() << ": "
+      << ac.getState().getText();
+  const ros::Time second = last_path_.header.stamp;
+  EXPECT_GT(second, first);
+  EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::ACTIVE);
+  status.path_stamp = second;
+  EXPECT_TRUE(waitWall(10.0, [&] {
+    status.header.stamp = ros::Time::now();
+    status_pub_.publish(status);
+    return ac.getState().isDone();
+  }));
+  EXPECT_EQ(ac.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << ac.getState().getText();
+  EXPECT_LT(ros::Time::now().toSec(), 50.0) << "the clock passed the first goal's stamp again";
 }
 }  // namespace
 

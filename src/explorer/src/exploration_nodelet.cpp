@@ -25,7 +25,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <sys/stat.h>
 
 #include "explorer/escape.h"
 #include "explorer/exploration_loop.h"
@@ -43,20 +42,6 @@ namespace explorer
 namespace
 {
 using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
-
-bool makeDirectories(const std::string& dir)
-{
-  std::string partial;
-  for (std::size_t i = 0; i <= dir.size(); ++i)
-    if (i == dir.size() || dir[i] == '/')
-    {
-      partial = dir.substr(0, i);
-      if (!partial.empty())
-        ::mkdir(partial.c_str(), 0755);
-    }
-  struct stat st;
-  return ::stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 }  // namespace
 
 class ExplorationNodelet : public nodelet::Nodelet
@@ -656,9 +641,12 @@ private:
   {
     if (results_dir_.empty())
       return;
-    if (!makeDirectories(results_dir_))
+    std::error_code fs_error;
+    std::filesystem::create_directories(results_dir_, fs_error);
+    if (fs_error || !std::filesystem::is_directory(results_dir_, fs_error))
     {
-      NODELET_ERROR("explorer: cannot create results_dir '%s'; no results written", results_dir_.c_str());
+      NODELET_ERROR("explorer: cannot create results_dir '%s' (%s); no results written", results_dir_.c_str(),
+                    fs_error ? fs_error.message().c_str() : "not a directory");
       return;
     }
     std::string error;

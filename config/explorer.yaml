@@ -21,7 +21,8 @@ reached_radius: 0.5           # [m] a success counts as a visit only with the ro
 min_frontier_gain: 0.5        # [m2] a frontier that would show less unknown area is not worth a visit
                               # (slot behind a chair leg): no goal, no bar to completion; 0: off
 frontier_match_radius: 1.0    # [m] the goal's frontier still exists if one lies this close
-switch_margin: 1.0            # cost units a new frontier must beat the current one by
+switch_margin: 1.0            # cost units a new frontier must beat the current one by, and
+switch_fraction: 0.25         # this share of the current goal's cost (the larger margin applies)
 min_switch_interval: 5.0      # [s] between voluntary goal switches
 max_time: 0.0                 # [s] of exploration; 0 = no limit (the launch files set it)
 max_consecutive_failures: 12  # then end with the last failure's outcome

@@ -84,6 +84,8 @@ bool LoopParams::validate(std::string* why) const
     s << "frontier_match_radius " << frontier_match_radius << " must be > 0";
   else if (!(switch_margin >= 0.0))
     s << "switch_margin " << switch_margin << " must be >= 0";
+  else if (!(switch_fraction >= 0.0 && switch_fraction < 1.0))
+    s << "switch_fraction " << switch_fraction << " must be in [0, 1)";
   else if (!(min_switch_interval >= 0.0))
     s << "min_switch_interval " << min_switch_interval << " must be >= 0";
   else if (!(max_time >= 0.0))
@@ -527,7 +529,8 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
         best && std::any_of(switched_from_.begin(), switched_from_.end(), [&](const SwitchedFrom& w) {
           return w.until > in.now && distance(w.where, best->viewpoint) <= params_.frontier_match_radius;
         });
-    if (best && !switched_from_recently && best->cost + params_.switch_margin < goal_cost_ &&
+    const double margin = std::max(params_.switch_margin, params_.switch_fraction * std::abs(goal_cost_));
+    if (best && !switched_from_recently && best->cost + margin < goal_cost_ &&
         distance(best->viewpoint, *goal_) > params_.frontier_match_radius &&
         in.now - last_switch_at_ >= params_.min_switch_interval)
     {

@@ -317,6 +317,46 @@ TEST(ExplorationLoop, SwitchesOnlyForAMuchBetterFrontier)
   EXPECT_FALSE(loop.step(ready(7.0, {a_better, much_better}, GoalStatus::kActive, Pose2D{1, -0.2, 0})).send_goal);
 }
 
+TEST(ExplorationLoop, SwitchMarginGrowsWithTheGoalsCost)
+{
+  // corridor_a, seed 2: driving to a room 3 m ahead (cost 7.31), a frontier behind the robot of
+  // cost 6.28 beat the fixed margin of 1.0; the robot turned back, and came back for that room at
+  // the end with a 53 m path. A quarter of 7.31 is 1.83: no switch.
+  LoopParams p = testParams();
+  p.switch_margin = 1.0;
+  p.switch_fraction = 0.25;
+  p.min_switch_interval = 5.0;
+  const FrontierGoal ahead{Pose2D{3, 0, 0}, 7.31};
+  const FrontierGoal behind{Pose2D{-4, 0, 0}, 6.28};
+  const FrontierGoal much_better{Pose2D{0, 4, 0}, 5.2};
+  {
+    ExplorationLoop loop{p};
+    loop.step(ready(0.0, {ahead}));
+    EXPECT_FALSE(loop.step(ready(6.0, {behind, ahead}, GoalStatus::kActive, Pose2D{0.5, 0, 0})).send_goal);
+    // 5.2 + 1.83 < 7.31: a switch.
+    const auto cmd = loop.step(ready(12.0, {much_better, ahead}, GoalStatus::kActive, Pose2D{1, 0, 0}));
+    ASSERT_TRUE(cmd.send_goal);
+    EXPECT_DOUBLE_EQ(cmd.send_goal->y, 4.0);
+  }
+  // switch_fraction 0: the fixed margin alone, as before.
+  p.switch_fraction = 0.0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {ahead}));
+  const auto cmd = loop.step(ready(6.0, {behind, ahead}, GoalStatus::kActive, Pose2D{0.5, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, -4.0);
+  // Costs below zero (a large gain): the margin is a share of the magnitude.
+  p.switch_fraction = 0.5;
+  ExplorationLoop negative{p};
+  negative.step(ready(0.0, {FrontierGoal{Pose2D{3, 0, 0}, -4.0}}));
+  EXPECT_FALSE(negative.step(ready(6.0, {FrontierGoal{Pose2D{-4, 0, 0}, -5.5}, FrontierGoal{Pose2D{3, 0, 0}, -4.0}},
+                                   GoalStatus::kActive, Pose2D{0.5, 0, 0}))
+                   .send_goal);
+  EXPECT_TRUE(negative.step(ready(12.0, {FrontierGoal{Pose2D{-4, 0, 0}, -6.5}, FrontierGoal{Pose2D{3, 0, 0}, -4.0}},
+                                  GoalStatus::kActive, Pose2D{1, 0, 0}))
+                  .send_goal);
+}
+
 TEST(ExplorationLoop, AnEmptyFirstMapIsNoVerdict)
 {
   // The first maps know nothing (a lidar spinning up, scans below range_min): wait, then the

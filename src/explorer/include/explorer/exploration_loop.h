@@ -88,6 +88,10 @@ struct LoopParams
   double switch_back_block{60.0};
   double frontier_match_radius{1.0};   ///< [m]: the current goal's frontier still exists if one lies this close
   double switch_margin{1.0};           ///< cost units a new frontier must beat the current one by
+  /// ... and at least this share of the current goal's cost (its magnitude): a goal 10 m away is
+  /// not given up for one 9 m away in another direction, which the robot would then have to come
+  /// back from. The larger of the two margins applies.
+  double switch_fraction{0.25};
   double min_switch_interval{5.0};     ///< [s] between voluntary goal switches
   double max_time{0.0};                ///< [s] of exploration; 0 = no limit
   int max_consecutive_failures{12};    ///< then end with the last failure's outcome
@@ -129,6 +133,7 @@ void forEachParam(LoopParams& p, Get&& get)
   get("min_progress", p.min_progress);
   get("frontier_match_radius", p.frontier_match_radius);
   get("switch_margin", p.switch_margin);
+  get("switch_fraction", p.switch_fraction);
   get("min_switch_interval", p.min_switch_interval);
   get("max_time", p.max_time);
   get("max_consecutive_failures", p.max_consecutive_failures);

@@ -253,10 +253,13 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     // have been explored since (no frontier left there) do not count, nor exhausted ones.
     Outcome o = Outcome::kComplete;
     constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
-    if (excluded_here + in.blacklisted_frontiers == 0 && in.unreachable_frontiers > 0)
+    if (in.unreachable_frontiers > 0)
     {
       // Unreachable from here, now: a fresh look first, then an escape move (out of the door
-      // whose dilation closed around the robot), then a fresh look again.
+      // whose dilation closed around the robot), then a fresh look again. Blacklisted frontiers
+      // beside them do not spare the move: a robot boxed into a nook after a blocked goal sees
+      // all the others unreachable and the failed one blacklisted (willow_2010: all_blacklisted
+      // at 0.49 of the floor with 45 unreachable and 1 blacklisted, no escape tried).
       if (unreachable_wait_until_ < 0.0 || in.now < unreachable_wait_until_)
       {
         if (unreachable_wait_until_ < 0.0)

@@ -222,6 +222,50 @@ TEST(ExplorationLoop, UnreachableFrontiersGetAFreshLookAndAnEscapeBeforeCompleti
   EXPECT_NE(why.find("unreachable_retries"), std::string::npos) << why;
 }
 
+TEST(ExplorationLoop, BoxedInBesideABlacklistedFrontierStillGetsTheEscapeMove)
+{
+  // A blocked goal in a nook: its frontier is blacklisted, and from where the robot stopped the
+  // dilated map closes round it, so every other frontier is unreachable. The escape move (the way
+  // the robot came) comes before the blacklist's verdict (willow_2010: all_blacklisted at 0.49 of
+  // the floor, 45 unreachable and 1 blacklisted, no move tried).
+  LoopParams p = testParams();
+  p.blacklist_retries = 0;
+  ExplorationLoop loop{p};
+  loop.step(ready(0.0, {kA}));
+  LoopInputs in = ready(5.0, {}, GoalStatus::kBlocked, Pose2D{2, 0, 0});
+  in.unreachable_frontiers = 45;
+  in.blacklisted_frontiers = 1;
+  LoopCommand cmd = loop.step(in);
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_FALSE(cmd.escape_for_unreachable);  // a fresh look first
+  in = ready(8.5, {}, GoalStatus::kNone, Pose2D{2, 0, 0});
+  in.unreachable_frontiers = 45;
+  in.blacklisted_frontiers = 1;
+  cmd = loop.step(in);
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_TRUE(cmd.escape);
+  EXPECT_TRUE(cmd.escape_for_unreachable);
+  // Out of the nook the frontiers are reachable again: the next goal, no verdict.
+  cmd = loop.step(ready(12.0, {kB}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
+  EXPECT_FALSE(cmd.finished);
+
+  // Still boxed in after the move: the blacklist's verdict stands (no retries left here).
+  ExplorationLoop stuck{p};
+  in = ready(0.0, {});
+  in.unreachable_frontiers = 45;
+  in.blacklisted_frontiers = 1;
+  EXPECT_FALSE(stuck.step(in).finished);
+  in.now = 3.5;
+  EXPECT_TRUE(stuck.step(in).escape_for_unreachable);
+  in.now = 7.0;
+  cmd = stuck.step(in);
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_FALSE(cmd.escape);
+  EXPECT_EQ(stuck.outcome(), Outcome::kAllBlacklisted);
+}
+
 TEST(ExplorationLoop, DrivingRoundAWallTowardsTheGoalIsProgress)
 {
   // The goal lies 3 m away behind a wall; the path round it first leads away. The straight-line

@@ -110,9 +110,10 @@ struct LoopParams
   /// exploration ends as all_blacklisted. A goal that failed once (a sensor hiccup, an unlucky
   /// plan) does not end an exploration with half the building unknown.
   int blacklist_retries{2};
-  /// Only unreachable frontiers left (LoopInputs::unreachable_frontiers): this many escape moves,
-  /// each followed by a fresh look, before the exploration is complete; counted again after each
-  /// goal the loop could send. 0: complete at once.
+  /// No frontier selectable and some unreachable (LoopInputs::unreachable_frontiers), blacklisted
+  /// ones beside them or not: this many escape moves, each followed by a fresh look, before the
+  /// exploration is complete (or the blacklist is retried); counted again after each goal the loop
+  /// could send. 0: no escape move.
   int unreachable_retries{1};
   /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
   /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
@@ -160,9 +161,10 @@ struct LoopInputs
   /// reachable from here or not: when nothing else is left, the run ends as all_blacklisted.
   std::size_t blacklisted_frontiers{0};
   /// Frontiers worth a visit that the frontier node calls unreachable (not blacklisted). When
-  /// nothing else is left they do not end the exploration at once: the reachability of a robot
-  /// standing in a door, where the dilated map closes, is no verdict. The loop waits for fresh
-  /// frontiers and asks for an escape move (unreachable_retries) before it calls it complete.
+  /// nothing selectable is left they do not end the exploration at once: the reachability of a
+  /// robot standing in a door, where the dilated map closes, is no verdict. The loop waits for
+  /// fresh frontiers and asks for an escape move (unreachable_retries) before it calls it complete
+  /// or retries the blacklisted ones.
   std::size_t unreachable_frontiers{0};
   /// Viewpoints of every frontier of the same message, reachable or not, blacklisted or not: the
   /// goal's frontier still exists while one lies near it, even when the frontier node calls it

@@ -272,6 +272,12 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
         cmd.escape = true;
         cmd.escape_for_unreachable = true;
         unreachable_wait_until_ = in.now + kFreshFrontiersWait;
+        // The move is the loop's own decision, away from where the robot stood: the next goal is a
+        // fresh approach with the whole timeout. Otherwise the time of the waits and the move counts
+        // against it, and a goal taken up again must get closer than before the robot backed off
+        // (doors_a seed 3: two goals given up as no_progress 11 s after the move).
+        last_progress_at_ = -1.0;
+        visited_.clear();
         return cmd;
       }
     }

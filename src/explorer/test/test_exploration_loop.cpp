@@ -266,6 +266,41 @@ TEST(ExplorationLoop, BoxedInBesideABlacklistedFrontierStillGetsTheEscapeMove)
   EXPECT_EQ(stuck.outcome(), Outcome::kAllBlacklisted);
 }
 
+TEST(ExplorationLoop, AGoalTakenUpAgainAfterTheEscapeMoveGetsTheWholeTimeout)
+{
+  // The robot approaches A to 1 m; A's frontier drops out of reach (a door the dilated map
+  // closes), so the loop waits and asks for the escape move, which backs the robot off to 2 m.
+  // A is reachable again: a fresh approach, with the whole progress timeout from then, not the
+  // rest of the timeout of the first approach.
+  LoopParams p = testParams();
+  p.progress_timeout = 25.0;
+  ExplorationLoop loop{p};
+  ASSERT_TRUE(loop.step(ready(0.0, {kA})).send_goal);
+  loop.step(ready(5.0, {kA}, GoalStatus::kActive, Pose2D{2, 0, 0}));
+  LoopInputs in = ready(10.0, {}, GoalStatus::kActive, Pose2D{2, 0, 0});
+  in.unreachable_frontiers = 1;
+  EXPECT_TRUE(loop.step(in).cancel_goal);  // the goal's frontier is gone from here
+  in = ready(13.5, {}, GoalStatus::kNone, Pose2D{2, 0, 0});
+  in.unreachable_frontiers = 1;
+  ASSERT_TRUE(loop.step(in).escape_for_unreachable);
+  // The move took 15 s; then A again, from 1 m farther than the closest approach.
+  LoopCommand cmd = loop.step(ready(31.0, {kA}, GoalStatus::kNone, Pose2D{1, 0, 0}));
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 3.0);
+  cmd = loop.step(ready(32.0, {kA}, GoalStatus::kActive, Pose2D{1, 0, 0}));
+  EXPECT_FALSE(cmd.cancel_goal) << "given up " << (32.0 - 5.0) << " s after the last progress, before the move";
+  EXPECT_TRUE(cmd.blacklist.empty());
+  // Getting closer than after the move is progress, although not closer than before it.
+  cmd = loop.step(ready(50.0, {kA}, GoalStatus::kActive, Pose2D{1.5, 0, 0}));
+  EXPECT_FALSE(cmd.cancel_goal);
+  cmd = loop.step(ready(70.0, {kA}, GoalStatus::kActive, Pose2D{1.5, 0, 0}));
+  EXPECT_FALSE(cmd.cancel_goal);
+  // Without progress for the whole timeout it is given up as before.
+  cmd = loop.step(ready(76.0, {kA}, GoalStatus::kActive, Pose2D{1.5, 0, 0}));
+  EXPECT_TRUE(cmd.cancel_goal);
+  EXPECT_EQ(cmd.blacklist.size(), 1u);
+}
+
 TEST(ExplorationLoop, DrivingRoundAWallTowardsTheGoalIsProgress)
 {
   // The goal lies 3 m away behind a wall; the path round it first leads away. The straight-line

@@ -78,6 +78,36 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
   return path;
 }
 
+std::vector<explorer_core::Pose2D> wayItCame(const std::vector<explorer_core::TimedPose>& samples,
+                                             const std::vector<std::pair<double, double>>& excluded,
+                                             const explorer_core::Pose2D& robot, std::size_t max_samples,
+                                             double join)
+{
+  auto escaping = [&](double t) {
+    return std::any_of(excluded.begin(), excluded.end(),
+                       [t](const std::pair<double, double>& e) { return t >= e.first && t <= e.second; });
+  };
+  std::vector<explorer_core::Pose2D> trail;
+  for (auto it = samples.rbegin(); it != samples.rend() && trail.size() < max_samples; ++it)
+    if (!escaping(it->time))
+      trail.push_back(it->pose);
+  std::reverse(trail.begin(), trail.end());
+  // The newest stretch of the trail within `join` of the robot, cut at its pose nearest the robot
+  // (an older pass by the same place is another way, not the last one).
+  auto dist = [&](std::size_t k) { return std::hypot(trail[k].x - robot.x, trail[k].y - robot.y); };
+  std::size_t k = trail.size();
+  while (k > 0 && !(dist(k - 1) <= join))
+    --k;
+  if (k == 0)
+    return {};
+  std::size_t nearest = k - 1;
+  for (; k > 0 && dist(k - 1) <= join; --k)
+    if (dist(k - 1) < dist(nearest))
+      nearest = k - 1;
+  trail.resize(nearest + 1);
+  return trail;
+}
+
 std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
                                                const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
                                                const explorer_core::Pose2D& robot, double clearance,

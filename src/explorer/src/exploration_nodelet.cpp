@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -165,6 +166,8 @@ private:
       NODELET_ERROR("explorer: cannot resume from '%s': %s; not starting (nothing is written)", dir.c_str(),
                     error.c_str());
       report_ = ExplorationReport();
+      escape_spans_.clear();
+      escape_end_.reset();
       return false;
     }
     namespace fs = std::filesystem;
@@ -189,6 +192,8 @@ private:
                       "overwritten",
                       dir.c_str(), backup.c_str(), failed.message().c_str());
         report_ = ExplorationReport();
+        escape_spans_.clear();
+        escape_end_.reset();
         return false;
       }
       NODELET_INFO("explorer: the files of the run resumed are kept in %s", backup.c_str());
@@ -305,6 +310,8 @@ private:
       finished_ = false;
       started_at_ = -1.0;
       report_ = ExplorationReport();
+      escape_spans_.clear();
+      escape_end_.reset();
       resumed_start_.reset();
       plans_ = 0;
       if (!clearFrontierBlacklist())
@@ -427,6 +434,12 @@ private:
       in.pose = pose;
       if (started_at_ >= 0.0)
         report_.addPose(in.now - started_at_, pose);
+      if (escape_end_ && !recovery_ && std::hypot(pose.x - escape_end_->x, pose.y - escape_end_->y) > kTrailJoin)
+      {
+        if (!escape_spans_.empty())
+          escape_spans_.back().second = in.now - started_at_;
+        escape_end_.reset();
+      }
     }
     else
       NODELET_WARN_THROTTLE(5.0, "explorer: %s", error.c_str());
@@ -755,11 +768,8 @@ private:
       // [m] Nothing reachable: the robot may stand with room in a pocket whose neck the map has
       // narrowed since it drove in (yujin_rnd_hokuyo); a metre back is where it came from.
       constexpr double kRetraceUnreachable = 1.0;
-      const auto& samples = report_.path();
-      std::vector<explorer_core::Pose2D> trail;
-      for (std::size_t i = samples.size() > kRecent ? samples.size() - kRecent : 0; i < samples.size(); ++i)
-        trail.push_back(samples[i].pose);
-      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, kRetraceMax, 0.3,
+      const auto trail = wayItCame(report_.path(), escape_spans_, pose, kRecent, kTrailJoin);
+      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, kRetraceMax, kTrailJoin,
                          0.03, retrace_first ? kRetraceUnreachable : 0.0);
       if (path.empty())
         return false;
@@ -783,6 +793,15 @@ private:
     escape_pub_.publish(explorer_ros::toRos(path, map_frame_, escape_stamp_));
     recovery_started_at_ = now();
     recovery_ = true;
+    // The move's poses, and the robot's while it stays where the move ends, are no way it came
+    // (report times, as the trail's samples); the interval closes once it has left that place.
+    constexpr std::size_t kSpansKept = 64;
+    if (escape_spans_.size() >= kSpansKept)
+      escape_spans_.erase(escape_spans_.begin());
+    if (!escape_spans_.empty() && std::isinf(escape_spans_.back().second))
+      escape_spans_.back().second = recovery_started_at_ - started_at_;
+    escape_spans_.emplace_back(recovery_started_at_ - started_at_, std::numeric_limits<double>::infinity());
+    escape_end_.reset();
     recovery_timer_.start();
     return true;
   }
@@ -855,6 +874,13 @@ private:
     recovery_timer_.stop();
     recovery_ = false;
     ++recoveries_;
+    escape_end_.reset();
+    explorer_core::Pose2D end;
+    std::string error;
+    if (explorer_ros::lookupPose2D(tf_, map_frame_, base_frame_, ros::Time(0), end, error))
+      escape_end_ = end;
+    else if (!escape_spans_.empty())
+      escape_spans_.back().second = now() - started_at_;
   }
 
   void publishBoundary()
@@ -933,6 +959,10 @@ private:
   explorer_core::Pose2D no_solution_at_;  ///< where the last of them failed
   unsigned recoveries_{0};
   double recovery_started_at_{0.0};
+  /// Report-time intervals of the escape moves driven: wayItCame leaves their poses out.
+  std::vector<std::pair<double, double>> escape_spans_;
+  std::optional<explorer_core::Pose2D> escape_end_;  ///< where the last move ended, until the robot leaves it
+  static constexpr double kTrailJoin = 0.3;  ///< [m] the robot's trail must pass this close to it
   bool escape_retrace_first_{false};  ///< the pending escape is for unreachable frontiers
 };
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "explorer/escape.h"
 #include "explorer_core/inflation.h"
@@ -190,6 +191,36 @@ TEST(RetracePath, OutOfARoomyPocketGoesBackWhereItCameFrom)
   const auto all = explorer::retracePath(short_trail, field, g, robot, 0.277, 1.2, 0.3, 0.03, 1.0);
   ASSERT_FALSE(all.empty());
   EXPECT_NEAR(all.back().y, short_trail.front().y, 1e-9);
+}
+
+TEST(WayItCame, LeavesTheEscapeMovesOutAndEndsWhereTheRobotStands)
+{
+  // Up a dead end every 5 cm (y 0..2 m, one pose per second), then an escape move back down to
+  // y 1.5 m (times 50-60 s). The way it came, asked again from there, goes on down the trail: the
+  // move itself, driven back, would lead up into the dead end again (willow_2010).
+  std::vector<explorer_core::TimedPose> samples;
+  double t = 0.0;
+  for (double y = 0.0; y <= 2.0 + 1e-9; y += 0.05, t += 1.0)
+    samples.push_back({t, Pose2D{0.0, y, M_PI / 2}});
+  for (double y = 2.0; y >= 1.5 - 1e-9; y -= 0.05)
+    samples.push_back({50.0 + (2.0 - y) * 20.0, Pose2D{0.0, y, -M_PI / 2}});
+  samples.push_back({70.0, Pose2D{0.0, 1.5, -M_PI / 2}});  // standing where the move ended
+  const Pose2D robot{0.0, 1.5, -M_PI / 2};
+  // The nodelet keeps an interval open until the robot leaves the place where the move ended.
+  const std::vector<std::pair<double, double>> escapes{{50.0, std::numeric_limits<double>::infinity()}};
+  const auto trail = explorer::wayItCame(samples, escapes, robot, 100, 0.3);
+  ASSERT_EQ(trail.size(), 31u);  // y 0 .. 1.5 m
+  EXPECT_NEAR(trail.back().y, 1.5, 1e-9);
+  EXPECT_NEAR(trail.front().y, 0.0, 1e-9);
+  // With the move in the trail, its newest pose is the robot's and the way back leads up.
+  const auto with_move = explorer::wayItCame(samples, {}, robot, 100, 0.3);
+  ASSERT_FALSE(with_move.empty());
+  ASSERT_GE(with_move.size(), 3u);
+  EXPECT_GT(with_move[with_move.size() - 3].y, 1.5 + 0.01);
+  // The newest max_samples poses only (y 1.05 .. 2 m, cut at 1.5 m); none within join: no way.
+  EXPECT_EQ(explorer::wayItCame(samples, escapes, robot, 20, 0.3).size(), 10u);
+  EXPECT_TRUE(explorer::wayItCame(samples, escapes, Pose2D{3.0, 1.5, 0.0}, 100, 0.3).empty());
+  EXPECT_TRUE(explorer::wayItCame({}, escapes, robot, 100, 0.3).empty());
 }
 
 int main(int argc, char** argv)

@@ -50,6 +50,21 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
                                               double spacing = 0.05);
 
 /**
+ * The trajectory for retracePath: the way the robot came while it explored, not its own escape
+ * moves since. From `samples` (oldest first, times in the same clock as `excluded`), the newest
+ * `max_samples` poses whose time lies in none of the `excluded` intervals [first, second] (the
+ * escape moves), cut at the pose nearest the robot of the newest stretch of them within `join` [m]
+ * of it. A robot that backed off along its trail and is asked to back off again goes on along the
+ * trail, out; with its last move in the trail it would drive that move back, into the nook it came
+ * out of (willow_2010).
+ * Empty when no kept pose is within `join` of the robot.
+ */
+std::vector<explorer_core::Pose2D> wayItCame(const std::vector<explorer_core::TimedPose>& samples,
+                                             const std::vector<std::pair<double, double>>& excluded,
+                                             const explorer_core::Pose2D& robot, std::size_t max_samples,
+                                             double join);
+
+/**
  * The way the robot came, driven back: for a robot in a funnel that no straight move gets out of
  * (planEscape finds none), but which it drove into. From its recorded trajectory (oldest first, as
  * ExplorationReport keeps it), the poses from the newest backwards, up to the first with at least
@@ -67,21 +82,6 @@ std::vector<explorer_core::Pose2D> escapePath(const explorer_core::Pose2D& robot
  *             shorter, all of it
  * @return empty when there is no such way back
  */
-/**
- * The trajectory for retracePath: the way the robot came while it explored, not its own escape
- * moves since. From `samples` (oldest first, times in the same clock as `excluded`), the newest
- * `max_samples` poses whose time lies in none of the `excluded` intervals [first, second] (the
- * escape moves), cut at the pose nearest the robot of the newest stretch of them within `join` [m]
- * of it. A robot that backed
- * off along its trail and is asked to back off again goes on along the trail, out; with its last
- * move in the trail it would drive that move back, into the nook it came out of (willow_2010).
- * Empty when no kept pose is within `join` of the robot.
- */
-std::vector<explorer_core::Pose2D> wayItCame(const std::vector<explorer_core::TimedPose>& samples,
-                                             const std::vector<std::pair<double, double>>& excluded,
-                                             const explorer_core::Pose2D& robot, std::size_t max_samples,
-                                             double join);
-
 std::vector<explorer_core::Pose2D> retracePath(const std::vector<explorer_core::Pose2D>& trajectory,
                                                const cv::Mat& distance_field, const explorer_core::GridGeometry& g,
                                                const explorer_core::Pose2D& robot, double clearance,

@@ -165,9 +165,7 @@ private:
     {
       NODELET_ERROR("explorer: cannot resume from '%s': %s; not starting (nothing is written)", dir.c_str(),
                     error.c_str());
-      report_ = ExplorationReport();
-      escape_spans_.clear();
-      escape_end_.reset();
+      resetReport();
       return false;
     }
     namespace fs = std::filesystem;
@@ -191,9 +189,7 @@ private:
         NODELET_ERROR("explorer: cannot keep a copy of '%s' in '%s' (%s); not starting, so nothing in it is "
                       "overwritten",
                       dir.c_str(), backup.c_str(), failed.message().c_str());
-        report_ = ExplorationReport();
-        escape_spans_.clear();
-        escape_end_.reset();
+        resetReport();
         return false;
       }
       NODELET_INFO("explorer: the files of the run resumed are kept in %s", backup.c_str());
@@ -309,9 +305,7 @@ private:
       loop_->restart();
       finished_ = false;
       started_at_ = -1.0;
-      report_ = ExplorationReport();
-      escape_spans_.clear();
-      escape_end_.reset();
+      resetReport();
       resumed_start_.reset();
       plans_ = 0;
       if (!clearFrontierBlacklist())
@@ -380,6 +374,14 @@ private:
   // --- the loop -----------------------------------------------------------------------------
 
   double now() const { return ros::Time::now().toSec(); }
+
+  /// A new report; the escape moves recorded for the old one's trail go with it.
+  void resetReport()
+  {
+    report_ = ExplorationReport();
+    escape_spans_.clear();
+    escape_end_.reset();
+  }
 
   /// The current goal's status: from the planner's typed result for this very goal (matched by
   /// its stamp), never from text, never from an earlier goal's.

@@ -61,6 +61,8 @@ const char* toString(Outcome o)
       return "no_progress";
     case Outcome::kStalled:
       return "stalled";
+    case Outcome::kBoxedIn:
+      return "boxed_in";
     case Outcome::kMaxTime:
       return "max_time";
     case Outcome::kStopped:
@@ -98,6 +100,10 @@ bool LoopParams::validate(std::string* why) const
     s << "blacklist_retries " << blacklist_retries << " must be >= 0";
   else if (unreachable_retries < 0)
     s << "unreachable_retries " << unreachable_retries << " must be >= 0";
+  else if (!(boxed_in_share >= 0.0 && boxed_in_share < 1.0))
+    s << "boxed_in_share " << boxed_in_share << " must be in [0, 1) (0: off)";
+  else if (boxed_in_retries < 0 || boxed_in_retries > 10)
+    s << "boxed_in_retries " << boxed_in_retries << " must be in [0, 10] (each goes twice as far back as the one before)";
   else if (!(min_gain_area > 0.0))
     s << "min_gain_area " << min_gain_area << " must be > 0";
   else if (!(stall_timeout >= 0.0))
@@ -253,6 +259,9 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     // have been explored since (no frontier left there) do not count, nor exhausted ones.
     Outcome o = Outcome::kComplete;
     constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
+    // The robot drove here from where it could reach far more: the map closed the way it came.
+    const bool boxed_in = params_.boxed_in_share > 0.0 && in.reachable_area >= 0.0 && max_reachable_area_ > 0.0 &&
+                          in.reachable_area < params_.boxed_in_share * max_reachable_area_;
     if (in.unreachable_frontiers > 0)
     {
       // Unreachable from here, now: a fresh look first, then an escape move (out of the door
@@ -266,11 +275,17 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
           unreachable_wait_until_ = in.now + kFreshFrontiersWait;
         return cmd;
       }
-      if (unreachable_escapes_ < params_.unreachable_retries)
+      // Boxed in, the moves go on after unreachable_retries, each twice as far back the way the
+      // robot came as the one before: out through the neck the map closed behind it.
+      const int allowed = params_.unreachable_retries + (boxed_in ? params_.boxed_in_retries : 0);
+      if (unreachable_escapes_ < allowed)
       {
         ++unreachable_escapes_;
         cmd.escape = true;
         cmd.escape_for_unreachable = true;
+        cmd.boxed_in = boxed_in;
+        const int beyond = unreachable_escapes_ - params_.unreachable_retries;
+        cmd.escape_back = beyond > 0 ? std::ldexp(1.0, beyond) : 1.0;
         unreachable_wait_until_ = in.now + kFreshFrontiersWait;
         // The move is the loop's own decision, away from where the robot stood: the next goal is a
         // fresh approach with the whole timeout. Otherwise the time of the waits and the move counts
@@ -298,6 +313,12 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
         return cmd;
       }
       o = Outcome::kAllBlacklisted;
+    }
+    else if (boxed_in && in.unreachable_frontiers > 0)
+    {
+      // Not complete: the frontiers are out of reach of a pocket that the robot drove into.
+      finish(LoopState::kFailed, Outcome::kBoxedIn, cmd);
+      return cmd;
     }
     else if (!ever_had_frontiers_)
     {
@@ -432,6 +453,7 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
     return cmd;
   if (started_at_ < 0.0 && in.map_ready && in.pose)
     started_at_ = in.now;
+  max_reachable_area_ = std::max(max_reachable_area_, in.reachable_area);
   if (timeUp(in.now))
   {
     finish(LoopState::kStopped, Outcome::kMaxTime, cmd);

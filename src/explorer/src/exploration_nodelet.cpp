@@ -253,6 +253,8 @@ private:
     }
     frontiers_ = std::move(goals);
     frontiers_count_ = static_cast<unsigned>(frontiers_->size());
+    // 0 is what a publisher that does not fill the field sends (an older frontier node, a bag).
+    reachable_area_ = std::isfinite(msg->reachable_area) && msg->reachable_area > 0.0 ? msg->reachable_area : -1.0;
   }
 
   void onPlannerStats(const explorer_msgs::PlannerStats::ConstPtr&)
@@ -464,6 +466,7 @@ private:
     in.all_frontiers = all_frontiers_;
     in.goal_status = goalStatus(in.now);
     in.known_area = coverage_.known_m2;
+    in.reachable_area = reachable_area_;
 
     if (returning_)
     {
@@ -478,7 +481,7 @@ private:
 
     if (recovery_ && loop_->timeUp(in.now))
     {
-      // max_time is kept to the loop's step, not to the end of an escape move (up to 15 s).
+      // max_time is kept to the loop's step, not to the end of an escape move (15 s or more).
       NODELET_WARN("explorer: max_time reached during a recovery: stopping it");
       endRecovery(true);
       escape_pending_ = false;
@@ -493,7 +496,7 @@ private:
       if (in.now - escape_pending_at_ < kCancelSettle)
         return;
       escape_pending_ = false;
-      if (in.pose && startRecovery(*in.pose, escape_retrace_first_))
+      if (in.pose && startRecovery(*in.pose, escape_retrace_back_))
         return;
     }
     if (recovery_enabled_ && in.pose && !recovery_done_for_goal_ && !loop_->timeUp(in.now) &&
@@ -506,7 +509,12 @@ private:
 
     const LoopState before = loop_->state();
     const LoopCommand cmd = loop_->step(in);
-    if (cmd.escape_for_unreachable)
+    if (cmd.escape_for_unreachable && cmd.boxed_in)
+      NODELET_WARN("explorer: %zu frontiers left, none reachable from (%.2f, %.2f), where the robot can reach %.1f m2 "
+                   "of the %.1f m2 it could before: boxed in; %.0f m back the way it came, then a fresh look",
+                   in.unreachable_frontiers, pose.x, pose.y, in.reachable_area, loop_->maxReachableArea(),
+                   cmd.escape_back);
+    else if (cmd.escape_for_unreachable)
       NODELET_WARN("explorer: %zu frontiers left, none reachable from (%.2f, %.2f): an escape move, then a fresh look",
                    in.unreachable_frontiers, pose.x, pose.y);
     else if (cmd.escape)
@@ -515,7 +523,7 @@ private:
     apply(cmd);
     if (cmd.escape && !cmd.finished && recovery_enabled_)
     {
-      escape_retrace_first_ = cmd.escape_for_unreachable;
+      escape_retrace_back_ = cmd.escape_for_unreachable ? cmd.escape_back : 0.0;
       // After the planner has stopped the cancelled goal (its empty path must not arrive after
       // the escape path and cancel it).
       escape_pending_ = true;
@@ -741,10 +749,11 @@ private:
     return no_solution_streak_ >= 2;
   }
 
-  /// `retrace_first`: the way the robot came before a straight move (for frontiers that are all
-  /// unreachable from where it stands).
-  bool startRecovery(const explorer_core::Pose2D& pose, bool retrace_first = false)
+  /// `retrace_back` > 0 [m]: the way the robot came first, to a pose at least this far back along
+  /// it, before a straight move (for frontiers that are all unreachable from where it stands).
+  bool startRecovery(const explorer_core::Pose2D& pose, double retrace_back = 0.0)
   {
+    const bool retrace_first = retrace_back > 0.0;
     if (!have_map_)
       return false;
     const cv::Mat field = explorer_core::distanceField(explorer_core::obstacleMask(map_, thresholds_),
@@ -764,15 +773,17 @@ private:
     };
     // The way the robot came in, driven back (its recorded poses of the last few metres).
     auto retrace = [&] {
-      constexpr std::size_t kRecent = 100;
+      // The trail's last 25 m (poses 0.05 m apart): the longest way back a boxed-in robot asks
+      // for is 16 m (LoopParams::boxed_in_retries).
+      constexpr std::size_t kRecent = 500;
       constexpr double kRetraceClearance = 0.10;  // [m] beyond robot_radius: the planner's usual margin
-      constexpr double kRetraceMax = 1.2;         // [m] of the way back at most
-      // [m] Nothing reachable: the robot may stand with room in a pocket whose neck the map has
-      // narrowed since it drove in (yujin_rnd_hokuyo); a metre back is where it came from.
-      constexpr double kRetraceUnreachable = 1.0;
+      // [m] of the way back at most. Nothing reachable: the robot may stand with room in a pocket
+      // whose neck the map has narrowed since it drove in (yujin_rnd_hokuyo): a metre back, or
+      // more while it stays boxed in, is where it came from.
+      const double max_back = std::max(1.2, retrace_back + 0.2);
       const auto trail = wayItCame(report_.path(), escape_spans_, pose, kRecent, kTrailJoin);
-      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, kRetraceMax, kTrailJoin,
-                         0.03, retrace_first ? kRetraceUnreachable : 0.0);
+      path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, max_back, kTrailJoin,
+                         0.03, retrace_back);
       if (path.empty())
         return false;
       NODELET_WARN("explorer: recovering at (%.2f, %.2f): back the way it came, %zu poses to (%.2f, %.2f)", pose.x,
@@ -794,6 +805,11 @@ private:
     escape_stamp_ = ros::Time::now() + ros::Duration(0, 1);
     escape_pub_.publish(explorer_ros::toRos(path, map_frame_, escape_stamp_));
     recovery_started_at_ = now();
+    // 15 s for a move of a metre or so; a longer way back gets 10 s more per metre (0.1 m/s).
+    double length = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+      length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+    recovery_timeout_ = 15.0 + 10.0 * std::max(0.0, length - 1.0);
     recovery_ = true;
     // The move's poses, and the robot's while it stays where the move ends, are no way it came
     // (report times, as the trail's samples); the interval closes once it has left that place.
@@ -859,10 +875,9 @@ private:
   void onRecoveryTimer(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    constexpr double kTimeout = 15.0;  // [s]
-    if (recovery_ && now() - recovery_started_at_ > kTimeout)
+    if (recovery_ && now() - recovery_started_at_ > recovery_timeout_)
     {
-      NODELET_WARN("explorer: recovery ended early: not done after %.0f s", kTimeout);
+      NODELET_WARN("explorer: recovery ended early: not done after %.0f s", recovery_timeout_);
       endRecovery(true);
     }
   }
@@ -965,7 +980,11 @@ private:
   std::vector<std::pair<double, double>> escape_spans_;
   std::optional<explorer_core::Pose2D> escape_end_;  ///< where the last move ended, until the robot leaves it
   static constexpr double kTrailJoin = 0.3;  ///< [m] the robot's trail must pass this close to it
-  bool escape_retrace_first_{false};  ///< the pending escape is for unreachable frontiers
+  /// [m] > 0: the pending escape is for unreachable frontiers, and goes at least this far back
+  /// the way the robot came
+  double escape_retrace_back_{0.0};
+  double recovery_timeout_{15.0};  ///< [s] for the escape move being driven
+  double reachable_area_{-1.0};  ///< [m^2] of the last frontiers message (FrontierArray::reachable_area)
 };
 
 }  // namespace explorer

@@ -223,6 +223,8 @@ private:
     out.selected = r.selected;
     out.strategy = pipeline_->params().strategy;
     out.frontier_cells = static_cast<uint32_t>(r.frontier_cells);
+    out.reachable_area =
+        r.reachable_cells > 0 ? static_cast<double>(r.reachable_cells) * g.resolution * g.resolution : -1.0;
     out.frontiers.clear();
     out.frontiers.reserve(r.frontiers.size());
     for (const Frontier& f : r.frontiers)

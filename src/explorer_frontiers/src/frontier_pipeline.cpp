@@ -94,6 +94,7 @@ FrontierResult FrontierPipeline::update(const explorer_core::Pose2D& robot, doub
   result.status = detector_.computeReachability(robot, result.frontiers, result.message);
   if (result.status != ReachStatus::kOk)
     return result;
+  result.reachable_cells = detector_.reachedCells();
   detector_.computeGain(result.frontiers);
   // A narrow frontier (a door the dilation nearly closes) is a goal only when the robot can get
   // there and it shows enough unknown area; the same few clear cells beside a wall or a block

@@ -37,6 +37,9 @@ enum class Outcome
   kBlocked,         ///< the last goal was blocked on the way
   kNoProgress,      ///< the last goal saw no progress within the timeout
   kStalled,         ///< frontiers remain, but nothing was gained (area, approach) through max_stalls recoveries
+  /// frontiers remain, unreachable from a pocket that the robot drove into but the map has closed
+  /// round it (LoopParams::boxed_in_share), through boxed_in_retries longer ways back
+  kBoxedIn,
   kMaxTime,
   kStopped
 };
@@ -115,6 +118,16 @@ struct LoopParams
   /// exploration is complete (or the blacklist is retried); counted again after each goal the loop
   /// could send. 0: no escape move.
   int unreachable_retries{1};
+  /// The robot is boxed in when the area it can reach from where it stands (the frontier node's
+  /// wavefront, LoopInputs::reachable_area) is less than this share of the most it could reach
+  /// during the exploration: it drove here from there, so the map has closed a way that the robot
+  /// passed (a door's dilation, a shadow at a neck). Unreachable frontiers are then no verdict:
+  /// after the unreachable_retries moves come boxed_in_retries more, each going twice as far back
+  /// the way the robot came (2, 4, 8, ... m), and if it is still boxed in after them the run ends
+  /// as boxed_in, never complete (willow_2010 on 47a371a: complete at 0.43 of the floor, boxed
+  /// in a nook with 29 frontiers unreachable). 0: off.
+  double boxed_in_share{0.5};
+  int boxed_in_retries{4};
   /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
   /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
   /// "Complete" means no frontier is left from which the robot could still see more. 0: off.
@@ -141,6 +154,8 @@ void forEachParam(LoopParams& p, Get&& get)
   get("exhausted_radius", p.exhausted_radius);
   get("blacklist_retries", p.blacklist_retries);
   get("unreachable_retries", p.unreachable_retries);
+  get("boxed_in_share", p.boxed_in_share);
+  get("boxed_in_retries", p.boxed_in_retries);
   get("min_gain_area", p.min_gain_area);
   get("stall_timeout", p.stall_timeout);
   get("max_stalls", p.max_stalls);
@@ -174,6 +189,9 @@ struct LoopInputs
   GoalStatus goal_status{GoalStatus::kNone};
   /// [m^2] known area of the map (free + occupied); < 0: not measured (no area-based progress).
   double known_area{-1.0};
+  /// [m^2] area the robot can reach from where it stands (the frontier node's wavefront, of the
+  /// same message as `frontiers`); < 0: not known (never boxed in).
+  double reachable_area{-1.0};
 };
 
 /// What the loop asks its wrapper to do after a step.
@@ -195,6 +213,11 @@ struct LoopCommand
   bool escape{false};
   /// The escape is for frontiers unreachable from where the robot stands (no goal failed).
   bool escape_for_unreachable{false};
+  /// [m] with escape_for_unreachable: how far back the way the robot came the move should end, at
+  /// least (1 m, then 2, 4, 8, ... m while the robot is boxed in).
+  double escape_back{0.0};
+  /// With escape_for_unreachable: the robot is boxed in (LoopParams::boxed_in_share).
+  bool boxed_in{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 
@@ -239,6 +262,8 @@ public:
   std::size_t unproductiveFrontiers() const { return unproductive_frontiers_; }
   /// Blacklist entries the loop made that have not expired at `now`.
   std::size_t activeBlacklist(double now) const;
+  /// [m^2] the most the robot could reach during the exploration (LoopInputs::reachable_area).
+  double maxReachableArea() const { return max_reachable_area_; }
 
 private:
   struct Blacklisted
@@ -307,6 +332,7 @@ private:
   std::size_t unproductive_frontiers_{0};
   int blacklist_clears_{0};
   int unreachable_escapes_{0};  ///< escape moves since the last goal, for unreachable frontiers
+  double max_reachable_area_{-1.0};  ///< [m^2] the most LoopInputs::reachable_area has been
   double unreachable_wait_until_{-1.0};  ///< only unreachable frontiers: fresh ones awaited until then
   double retry_wait_until_{-1.0};  ///< after a clear: fresh frontiers are awaited until then
 };

@@ -19,6 +19,9 @@ struct FrontierResult
   std::vector<Frontier> frontiers;  ///< best first (see FrontierSelector::select)
   int selected{-1};                 ///< index of the goal in frontiers, -1 when none
   std::size_t frontier_cells{0};    ///< frontier cells before clustering
+  /// Cells the robot's wavefront reached: what it can get to from where it stands. 0 when no
+  /// reachability was computed (no frontier, or status not kOk).
+  std::size_t reachable_cells{0};
 };
 
 /**

@@ -28,9 +28,9 @@ max_time: 0.0                 # [s] of exploration; 0 = no limit (the launch fil
 max_consecutive_failures: 12  # then end with the last failure's outcome
 blacklist_retries: 2          # only blacklisted frontiers left: clear the blacklist, try again (this often)
 unreachable_retries: 1        # only unreachable frontiers left: escape move + fresh look this often before complete
-boxed_in_share: 0.5           # ... and the robot can reach less than this share of the most it could: boxed in
+cut_off_share: 0.5            # ... and the robot can reach less than this share of the most it could: cut off
                               # (the map closed the way it came); 0: off
-boxed_in_retries: 4           # boxed in: this many more moves, 2, 4, 8, 16 m back the way it came; then boxed_in
+cut_off_retries: 4            # cut off: this many more moves, 2, 4, 8, 16 m back the way it came; then cut_off
 exhausted_radius: 0.5         # [m] a frontier whose viewpoint is this close to a goal already reached
                               # is exhausted (seen from there as well as it can be): skipped; 0: off
 

@@ -61,8 +61,8 @@ const char* toString(Outcome o)
       return "no_progress";
     case Outcome::kStalled:
       return "stalled";
-    case Outcome::kBoxedIn:
-      return "boxed_in";
+    case Outcome::kCutOff:
+      return "cut_off";
     case Outcome::kMaxTime:
       return "max_time";
     case Outcome::kStopped:
@@ -100,10 +100,10 @@ bool LoopParams::validate(std::string* why) const
     s << "blacklist_retries " << blacklist_retries << " must be >= 0";
   else if (unreachable_retries < 0)
     s << "unreachable_retries " << unreachable_retries << " must be >= 0";
-  else if (!(boxed_in_share >= 0.0 && boxed_in_share < 1.0))
-    s << "boxed_in_share " << boxed_in_share << " must be in [0, 1) (0: off)";
-  else if (boxed_in_retries < 0 || boxed_in_retries > 10)
-    s << "boxed_in_retries " << boxed_in_retries << " must be in [0, 10] (each goes twice as far back as the one before)";
+  else if (!(cut_off_share >= 0.0 && cut_off_share < 1.0))
+    s << "cut_off_share " << cut_off_share << " must be in [0, 1) (0: off)";
+  else if (cut_off_retries < 0 || cut_off_retries > 10)
+    s << "cut_off_retries " << cut_off_retries << " must be in [0, 10] (each goes twice as far back as the one before)";
   else if (!(min_gain_area > 0.0))
     s << "min_gain_area " << min_gain_area << " must be > 0";
   else if (!(stall_timeout >= 0.0))
@@ -260,8 +260,8 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     Outcome o = Outcome::kComplete;
     constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
     // The robot drove here from where it could reach far more: the map closed the way it came.
-    const bool boxed_in = params_.boxed_in_share > 0.0 && in.reachable_area >= 0.0 && max_reachable_area_ > 0.0 &&
-                          in.reachable_area < params_.boxed_in_share * max_reachable_area_;
+    const bool cut_off = params_.cut_off_share > 0.0 && in.reachable_area >= 0.0 && max_reachable_area_ > 0.0 &&
+                         in.reachable_area < params_.cut_off_share * max_reachable_area_;
     if (in.unreachable_frontiers > 0)
     {
       // Unreachable from here, now: a fresh look first, then an escape move (out of the door
@@ -275,15 +275,15 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
           unreachable_wait_until_ = in.now + kFreshFrontiersWait;
         return cmd;
       }
-      // Boxed in, the moves go on after unreachable_retries, each twice as far back the way the
+      // Cut off, the moves go on after unreachable_retries, each twice as far back the way the
       // robot came as the one before: out through the neck the map closed behind it.
-      const int allowed = params_.unreachable_retries + (boxed_in ? params_.boxed_in_retries : 0);
+      const int allowed = params_.unreachable_retries + (cut_off ? params_.cut_off_retries : 0);
       if (unreachable_escapes_ < allowed)
       {
         ++unreachable_escapes_;
         cmd.escape = true;
         cmd.escape_for_unreachable = true;
-        cmd.boxed_in = boxed_in;
+        cmd.cut_off = cut_off;
         const int beyond = unreachable_escapes_ - params_.unreachable_retries;
         cmd.escape_back = beyond > 0 ? std::ldexp(1.0, beyond) : 1.0;
         unreachable_wait_until_ = in.now + kFreshFrontiersWait;
@@ -314,10 +314,10 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
       }
       o = Outcome::kAllBlacklisted;
     }
-    else if (boxed_in && in.unreachable_frontiers > 0)
+    else if (cut_off && in.unreachable_frontiers > 0)
     {
       // Not complete: the frontiers are out of reach of a pocket that the robot drove into.
-      finish(LoopState::kFailed, Outcome::kBoxedIn, cmd);
+      finish(LoopState::kFailed, Outcome::kCutOff, cmd);
       return cmd;
     }
     else if (!ever_had_frontiers_)

@@ -509,9 +509,10 @@ private:
 
     const LoopState before = loop_->state();
     const LoopCommand cmd = loop_->step(in);
-    if (cmd.escape_for_unreachable && cmd.boxed_in)
+    if (cmd.escape_for_unreachable && cmd.cut_off)
       NODELET_WARN("explorer: %zu frontiers left, none reachable from (%.2f, %.2f), where the robot can reach %.1f m2 "
-                   "of the %.1f m2 it could before: boxed in; %.0f m back the way it came, then a fresh look",
+                   "of the %.1f m2 it could before: cut off from where it came; %.0f m back the way it came, then a "
+                   "fresh look",
                    in.unreachable_frontiers, pose.x, pose.y, in.reachable_area, loop_->maxReachableArea(),
                    cmd.escape_back);
     else if (cmd.escape_for_unreachable)
@@ -773,13 +774,13 @@ private:
     };
     // The way the robot came in, driven back (its recorded poses of the last few metres).
     auto retrace = [&] {
-      // The trail's last 25 m (poses 0.05 m apart): the longest way back a boxed-in robot asks
-      // for is 16 m (LoopParams::boxed_in_retries).
+      // The trail's last 25 m (poses 0.05 m apart): the longest way back a cut-off robot asks
+      // for is 16 m (LoopParams::cut_off_retries).
       constexpr std::size_t kRecent = 500;
       constexpr double kRetraceClearance = 0.10;  // [m] beyond robot_radius: the planner's usual margin
       // [m] of the way back at most. Nothing reachable: the robot may stand with room in a pocket
       // whose neck the map has narrowed since it drove in (yujin_rnd_hokuyo): a metre back, or
-      // more while it stays boxed in, is where it came from.
+      // more while it stays cut off, is where it came from.
       const double max_back = std::max(1.2, retrace_back + 0.2);
       const auto trail = wayItCame(report_.path(), escape_spans_, pose, kRecent, kTrailJoin);
       path = retracePath(trail, field, map_.geometry, pose, robot_radius_ + kRetraceClearance, max_back, kTrailJoin,

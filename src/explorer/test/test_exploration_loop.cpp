@@ -266,16 +266,16 @@ TEST(ExplorationLoop, BoxedInBesideABlacklistedFrontierStillGetsTheEscapeMove)
   EXPECT_EQ(stuck.outcome(), Outcome::kAllBlacklisted);
 }
 
-TEST(ExplorationLoop, BoxedInItGoesFartherBackEachTimeAndNeverCallsItComplete)
+TEST(ExplorationLoop, CutOffFromWhereItCameItGoesFartherBackEachTimeAndNeverCallsItComplete)
 {
   // The robot drove into a nook from a floor where it could reach 100 m2; from the nook it can
   // reach 4 m2 and every frontier left is unreachable: the map closed the way it came (willow_2010
   // on 47a371a: complete at 0.43 of the floor, 29 frontiers unreachable from a nook). One move of
-  // 1 m (unreachable_retries), then boxed_in_retries more, 2, 4, 8, 16 m back; then boxed_in.
+  // 1 m (unreachable_retries), then cut_off_retries more, 2, 4, 8, 16 m back; then cut_off.
   LoopParams p = testParams();
   ASSERT_EQ(p.unreachable_retries, 1);
-  ASSERT_EQ(p.boxed_in_retries, 4);
-  auto boxed = [](double now, double reachable) {
+  ASSERT_EQ(p.cut_off_retries, 4);
+  auto cutOff = [](double now, double reachable) {
     LoopInputs in = ready(now, {}, GoalStatus::kNone, Pose2D{3, 0, 0});
     in.unreachable_frontiers = 29;
     in.reachable_area = reachable;
@@ -285,7 +285,7 @@ TEST(ExplorationLoop, BoxedInItGoesFartherBackEachTimeAndNeverCallsItComplete)
   LoopInputs in = ready(0.0, {kA});
   in.reachable_area = 100.0;
   ASSERT_TRUE(loop.step(in).send_goal);
-  in = boxed(5.0, 4.0);
+  in = cutOff(5.0, 4.0);
   in.goal_status = GoalStatus::kSucceeded;
   LoopCommand cmd = loop.step(in);
   EXPECT_FALSE(cmd.escape);  // a fresh look first
@@ -293,31 +293,31 @@ TEST(ExplorationLoop, BoxedInItGoesFartherBackEachTimeAndNeverCallsItComplete)
   double now = 8.5;
   for (const double back : {1.0, 2.0, 4.0, 8.0, 16.0})
   {
-    cmd = loop.step(boxed(now, 4.0));
+    cmd = loop.step(cutOff(now, 4.0));
     ASSERT_FALSE(cmd.finished) << "before the move of " << back << " m";
     ASSERT_TRUE(cmd.escape_for_unreachable) << "the move of " << back << " m";
-    EXPECT_TRUE(cmd.boxed_in);
+    EXPECT_TRUE(cmd.cut_off);
     EXPECT_DOUBLE_EQ(cmd.escape_back, back);
-    EXPECT_FALSE(loop.step(boxed(now + 1.0, 4.0)).escape);  // a fresh look after each move
+    EXPECT_FALSE(loop.step(cutOff(now + 1.0, 4.0)).escape);  // a fresh look after each move
     now += 3.5;
   }
-  cmd = loop.step(boxed(now, 4.0));
+  cmd = loop.step(cutOff(now, 4.0));
   EXPECT_TRUE(cmd.finished);
   EXPECT_FALSE(cmd.escape);
-  EXPECT_EQ(loop.outcome(), Outcome::kBoxedIn);
+  EXPECT_EQ(loop.outcome(), Outcome::kCutOff);
   EXPECT_EQ(loop.state(), LoopState::kFailed);
-  EXPECT_STREQ(toString(Outcome::kBoxedIn), "boxed_in");
+  EXPECT_STREQ(toString(Outcome::kCutOff), "cut_off");
 
   // Out after the second move: the floor is reachable again, and so is a frontier: the next goal.
   ExplorationLoop out{p};
   in = ready(0.0, {kA});
   in.reachable_area = 100.0;
   out.step(in);
-  in = boxed(5.0, 4.0);
+  in = cutOff(5.0, 4.0);
   in.goal_status = GoalStatus::kSucceeded;
   out.step(in);
-  ASSERT_DOUBLE_EQ(out.step(boxed(8.5, 4.0)).escape_back, 1.0);
-  ASSERT_DOUBLE_EQ(out.step(boxed(12.0, 4.0)).escape_back, 2.0);
+  ASSERT_DOUBLE_EQ(out.step(cutOff(8.5, 4.0)).escape_back, 1.0);
+  ASSERT_DOUBLE_EQ(out.step(cutOff(12.0, 4.0)).escape_back, 2.0);
   in = ready(20.0, {kB});
   in.reachable_area = 101.0;
   cmd = out.step(in);
@@ -330,38 +330,38 @@ TEST(ExplorationLoop, BoxedInItGoesFartherBackEachTimeAndNeverCallsItComplete)
   in = ready(0.0, {kA});
   in.reachable_area = 100.0;
   open.step(in);
-  in = boxed(5.0, 80.0);
+  in = cutOff(5.0, 80.0);
   in.goal_status = GoalStatus::kSucceeded;
   open.step(in);
-  cmd = open.step(boxed(8.5, 80.0));
+  cmd = open.step(cutOff(8.5, 80.0));
   EXPECT_TRUE(cmd.escape_for_unreachable);
-  EXPECT_FALSE(cmd.boxed_in);
+  EXPECT_FALSE(cmd.cut_off);
   EXPECT_DOUBLE_EQ(cmd.escape_back, 1.0);
-  cmd = open.step(boxed(12.0, 80.0));
+  cmd = open.step(cutOff(12.0, 80.0));
   EXPECT_TRUE(cmd.finished);
   EXPECT_EQ(open.outcome(), Outcome::kComplete);
 
   // Off (0), or no area known: never boxed in.
-  p.boxed_in_share = 0.0;
+  p.cut_off_share = 0.0;
   ExplorationLoop off{p};
   in = ready(0.0, {kA});
   in.reachable_area = 100.0;
   off.step(in);
-  in = boxed(5.0, 4.0);
+  in = cutOff(5.0, 4.0);
   in.goal_status = GoalStatus::kSucceeded;
   off.step(in);
-  EXPECT_FALSE(off.step(boxed(8.5, 4.0)).boxed_in);
-  EXPECT_TRUE(off.step(boxed(12.0, 4.0)).finished);
+  EXPECT_FALSE(off.step(cutOff(8.5, 4.0)).cut_off);
+  EXPECT_TRUE(off.step(cutOff(12.0, 4.0)).finished);
   EXPECT_EQ(off.outcome(), Outcome::kComplete);
 
   std::string why;
-  p.boxed_in_share = 1.0;
+  p.cut_off_share = 1.0;
   EXPECT_FALSE(p.validate(&why));
-  EXPECT_NE(why.find("boxed_in_share"), std::string::npos) << why;
-  p.boxed_in_share = 0.5;
-  p.boxed_in_retries = 11;
+  EXPECT_NE(why.find("cut_off_share"), std::string::npos) << why;
+  p.cut_off_share = 0.5;
+  p.cut_off_retries = 11;
   EXPECT_FALSE(p.validate(&why));
-  EXPECT_NE(why.find("boxed_in_retries"), std::string::npos) << why;
+  EXPECT_NE(why.find("cut_off_retries"), std::string::npos) << why;
 }
 
 TEST(ExplorationLoop, AGoalTakenUpAgainAfterTheEscapeMoveGetsTheWholeTimeout)

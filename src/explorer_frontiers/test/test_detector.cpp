@@ -344,7 +344,7 @@ TEST(Reachability, ThePipelineCountsTheCellsWithinTheRobotsReachOnly)
 {
   // Two rooms of 27 x 28 and 25 x 28 free cells behind a solid wall: from each, the robot reaches
   // its own room's clear cells (fewer than its free cells: the dilation along the walls), never the
-  // other's. The explorer tells a robot boxed in a pocket from this count.
+  // other's. The explorer tells a robot cut off in a pocket from this count.
   OccupancyGrid g = makeGrid(60, 40, kOccupied);
   fillRect(g, 1, 1, 27, 28, kFree);
   fillRect(g, 32, 1, 56, 28, kFree);

@@ -179,7 +179,7 @@ TEST_F(NodeletTest, FrontiersServicesAndBadInput)
   // Row 53, x 5..54 and 65..114: 4 cells clear of each wall (config/frontiers.yaml: robot_radius
   // 0.177 + inflation_margin 0.04 = 0.217 m = 4.3 cells).
   EXPECT_EQ(fa->frontier_cells, 100u);
-  // The left room's clear cells, all the robot can reach (the explorer's boxed-in test).
+  // The left room's clear cells, all the robot can reach (the explorer's cut-off test).
   EXPECT_GT(fa->reachable_area, 1.0);
 
   ros::ServiceClient get, bl;

@@ -38,8 +38,8 @@ enum class Outcome
   kNoProgress,      ///< the last goal saw no progress within the timeout
   kStalled,         ///< frontiers remain, but nothing was gained (area, approach) through max_stalls recoveries
   /// frontiers remain, unreachable from a pocket that the robot drove into but the map has closed
-  /// round it (LoopParams::boxed_in_share), through boxed_in_retries longer ways back
-  kBoxedIn,
+  /// round it (LoopParams::cut_off_share), through cut_off_retries longer ways back
+  kCutOff,
   kMaxTime,
   kStopped
 };
@@ -118,16 +118,16 @@ struct LoopParams
   /// exploration is complete (or the blacklist is retried); counted again after each goal the loop
   /// could send. 0: no escape move.
   int unreachable_retries{1};
-  /// The robot is boxed in when the area it can reach from where it stands (the frontier node's
+  /// The robot is cut off when the area it can reach from where it stands (the frontier node's
   /// wavefront, LoopInputs::reachable_area) is less than this share of the most it could reach
   /// during the exploration: it drove here from there, so the map has closed a way that the robot
   /// passed (a door's dilation, a shadow at a neck). Unreachable frontiers are then no verdict:
-  /// after the unreachable_retries moves come boxed_in_retries more, each going twice as far back
-  /// the way the robot came (2, 4, 8, ... m), and if it is still boxed in after them the run ends
-  /// as boxed_in, never complete (willow_2010 on 47a371a: complete at 0.43 of the floor, boxed
+  /// after the unreachable_retries moves come cut_off_retries more, each going twice as far back
+  /// the way the robot came (2, 4, 8, ... m), and if it is still cut off after them the run ends
+  /// as cut_off, never complete (willow_2010 on 47a371a: complete at 0.43 of the floor, boxed
   /// in a nook with 29 frontiers unreachable). 0: off.
-  double boxed_in_share{0.5};
-  int boxed_in_retries{4};
+  double cut_off_share{0.5};
+  int cut_off_retries{4};
   /// [m^2] a frontier whose viewpoint would show less unknown area than this is not worth a visit:
   /// neither a goal nor a reason not to complete (the slot behind a chair leg, a sliver at a wall).
   /// "Complete" means no frontier is left from which the robot could still see more. 0: off.
@@ -154,8 +154,8 @@ void forEachParam(LoopParams& p, Get&& get)
   get("exhausted_radius", p.exhausted_radius);
   get("blacklist_retries", p.blacklist_retries);
   get("unreachable_retries", p.unreachable_retries);
-  get("boxed_in_share", p.boxed_in_share);
-  get("boxed_in_retries", p.boxed_in_retries);
+  get("cut_off_share", p.cut_off_share);
+  get("cut_off_retries", p.cut_off_retries);
   get("min_gain_area", p.min_gain_area);
   get("stall_timeout", p.stall_timeout);
   get("max_stalls", p.max_stalls);
@@ -190,7 +190,7 @@ struct LoopInputs
   /// [m^2] known area of the map (free + occupied); < 0: not measured (no area-based progress).
   double known_area{-1.0};
   /// [m^2] area the robot can reach from where it stands (the frontier node's wavefront, of the
-  /// same message as `frontiers`); < 0: not known (never boxed in).
+  /// same message as `frontiers`); < 0: not known (never cut off).
   double reachable_area{-1.0};
 };
 
@@ -214,10 +214,10 @@ struct LoopCommand
   /// The escape is for frontiers unreachable from where the robot stands (no goal failed).
   bool escape_for_unreachable{false};
   /// [m] with escape_for_unreachable: how far back the way the robot came the move should end, at
-  /// least (1 m, then 2, 4, 8, ... m while the robot is boxed in).
+  /// least (1 m, then 2, 4, 8, ... m while the robot is cut off).
   double escape_back{0.0};
-  /// With escape_for_unreachable: the robot is boxed in (LoopParams::boxed_in_share).
-  bool boxed_in{false};
+  /// With escape_for_unreachable: the robot is cut off from where it came (LoopParams::cut_off_share).
+  bool cut_off{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 

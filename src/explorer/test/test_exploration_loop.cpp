@@ -281,15 +281,20 @@ TEST(ExplorationLoop, CutOffFromWhereItCameItGoesFartherBackEachTimeAndNeverCall
     in.reachable_area = reachable;
     return in;
   };
+  // A goal sent where 100 m2 are within reach, and reached where `reachable` m2 are, with only
+  // the 29 unreachable frontiers left: the loop takes its fresh look (no move yet).
+  auto arrive = [&](ExplorationLoop& loop, double reachable) {
+    LoopInputs in = ready(0.0, {kA});
+    in.reachable_area = 100.0;
+    ASSERT_TRUE(loop.step(in).send_goal);
+    in = cutOff(5.0, reachable);
+    in.goal_status = GoalStatus::kSucceeded;
+    EXPECT_FALSE(loop.step(in).escape);
+  };
   ExplorationLoop loop{p};
-  LoopInputs in = ready(0.0, {kA});
-  in.reachable_area = 100.0;
-  ASSERT_TRUE(loop.step(in).send_goal);
-  in = cutOff(5.0, 4.0);
-  in.goal_status = GoalStatus::kSucceeded;
-  LoopCommand cmd = loop.step(in);
-  EXPECT_FALSE(cmd.escape);  // a fresh look first
+  arrive(loop, 4.0);
   EXPECT_DOUBLE_EQ(loop.maxReachableArea(), 100.0);
+  LoopCommand cmd;
   double now = 8.5;
   for (const double back : {1.0, 2.0, 4.0, 8.0, 16.0})
   {
@@ -310,49 +315,34 @@ TEST(ExplorationLoop, CutOffFromWhereItCameItGoesFartherBackEachTimeAndNeverCall
 
   // Out after the second move: the floor is reachable again, and so is a frontier: the next goal.
   ExplorationLoop out{p};
-  in = ready(0.0, {kA});
-  in.reachable_area = 100.0;
-  out.step(in);
-  in = cutOff(5.0, 4.0);
-  in.goal_status = GoalStatus::kSucceeded;
-  out.step(in);
+  arrive(out, 4.0);
   ASSERT_DOUBLE_EQ(out.step(cutOff(8.5, 4.0)).escape_back, 1.0);
   ASSERT_DOUBLE_EQ(out.step(cutOff(12.0, 4.0)).escape_back, 2.0);
-  in = ready(20.0, {kB});
+  LoopInputs in = ready(20.0, {kB});
   in.reachable_area = 101.0;
   cmd = out.step(in);
   ASSERT_TRUE(cmd.send_goal);
   EXPECT_DOUBLE_EQ(cmd.send_goal->y, 5.0);
 
   // Where the robot reaches most of what it could, the frontiers left are out of reach of the
-  // floor itself (a room seen through a slit): one move, then complete, as before.
-  ExplorationLoop open{p};
-  in = ready(0.0, {kA});
-  in.reachable_area = 100.0;
-  open.step(in);
-  in = cutOff(5.0, 80.0);
-  in.goal_status = GoalStatus::kSucceeded;
-  open.step(in);
-  cmd = open.step(cutOff(8.5, 80.0));
-  EXPECT_TRUE(cmd.escape_for_unreachable);
-  EXPECT_FALSE(cmd.cut_off);
-  EXPECT_DOUBLE_EQ(cmd.escape_back, 1.0);
-  cmd = open.step(cutOff(12.0, 80.0));
-  EXPECT_TRUE(cmd.finished);
-  EXPECT_EQ(open.outcome(), Outcome::kComplete);
-
-  // Off (0), or no area known: never boxed in.
-  p.cut_off_share = 0.0;
-  ExplorationLoop off{p};
-  in = ready(0.0, {kA});
-  in.reachable_area = 100.0;
-  off.step(in);
-  in = cutOff(5.0, 4.0);
-  in.goal_status = GoalStatus::kSucceeded;
-  off.step(in);
-  EXPECT_FALSE(off.step(cutOff(8.5, 4.0)).cut_off);
-  EXPECT_TRUE(off.step(cutOff(12.0, 4.0)).finished);
-  EXPECT_EQ(off.outcome(), Outcome::kComplete);
+  // floor itself (a room seen through a slit): one move, then complete, as before. The same when
+  // the area is not known (< 0), or with the check off (cut_off_share 0).
+  for (const double share : {0.5, 0.0})
+    for (const double reachable : {80.0, -1.0, 4.0})
+    {
+      if (share > 0.0 && reachable == 4.0)
+        continue;  // cut off: above
+      p.cut_off_share = share;
+      ExplorationLoop open{p};
+      arrive(open, reachable);
+      cmd = open.step(cutOff(8.5, reachable));
+      EXPECT_TRUE(cmd.escape_for_unreachable) << "share " << share << ", reachable " << reachable;
+      EXPECT_FALSE(cmd.cut_off) << "share " << share << ", reachable " << reachable;
+      EXPECT_DOUBLE_EQ(cmd.escape_back, 1.0);
+      cmd = open.step(cutOff(12.0, reachable));
+      EXPECT_TRUE(cmd.finished) << "share " << share << ", reachable " << reachable;
+      EXPECT_EQ(open.outcome(), Outcome::kComplete) << "share " << share << ", reachable " << reachable;
+    }
 
   std::string why;
   p.cut_off_share = 1.0;

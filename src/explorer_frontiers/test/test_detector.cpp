@@ -338,30 +338,15 @@ TEST(Viewpoints, FreeReachableAndBehindWallExcluded)
   EXPECT_LE(good.path_distance, straight * 1.1 + 0.1);
   EXPECT_GT(good.information_gain, 0.0);
   EXPECT_EQ(behind.information_gain, 0.0);  // gain is computed for reachable frontiers only
-}
-
-TEST(Reachability, ThePipelineCountsTheCellsWithinTheRobotsReachOnly)
-{
-  // Two rooms of 27 x 28 and 25 x 28 free cells behind a solid wall: from each, the robot reaches
-  // its own room's clear cells (fewer than its free cells: the dilation along the walls), never the
-  // other's. The explorer tells a robot cut off in a pocket from this count.
-  OccupancyGrid g = makeGrid(60, 40, kOccupied);
-  fillRect(g, 1, 1, 27, 28, kFree);
-  fillRect(g, 32, 1, 56, 28, kFree);
-  fillRect(g, 1, 29, 26, 38, kUnknown);
-  fillRect(g, 33, 29, 55, 38, kUnknown);
-  FrontierPipeline pipe(smallRobot());
-  std::string err;
-  ASSERT_TRUE(pipe.setMap(g, err)) << err;
-  const FrontierResult left = pipe.update(at(g, 10, 10), 0.0);
-  ASSERT_EQ(left.status, ReachStatus::kOk) << left.message;
-  EXPECT_GT(left.reachable_cells, 27u * 28u / 2);
-  EXPECT_LE(left.reachable_cells, 27u * 28u);
+  // What the robot can reach is its own room's clear cells (fewer than its 27 x 28 free cells:
+  // the dilation along the walls), never the other room's: from the right room (26 x 28) fewer.
+  // The explorer tells a robot cut off in a pocket from this count.
+  EXPECT_GT(r.reachable_cells, 27u * 28u / 2);
+  EXPECT_LE(r.reachable_cells, 27u * 28u);
   const FrontierResult right = pipe.update(at(g, 45, 10), 0.0);
   ASSERT_EQ(right.status, ReachStatus::kOk) << right.message;
-  EXPECT_GT(right.reachable_cells, 25u * 28u / 2);
-  EXPECT_LE(right.reachable_cells, 25u * 28u);
-  EXPECT_LT(right.reachable_cells, left.reachable_cells);  // the smaller room
+  EXPECT_GT(right.reachable_cells, 26u * 28u / 2);
+  EXPECT_LT(right.reachable_cells, r.reachable_cells);
   // A pose with no reachability (NaN) counts none.
   EXPECT_EQ(pipe.update(Pose2D{NAN, NAN, NAN}, 0.0).reachable_cells, 0u);
 }

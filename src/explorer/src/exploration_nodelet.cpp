@@ -310,6 +310,7 @@ private:
       resetReport();
       resumed_start_.reset();
       plans_ = 0;
+      reachable_area_ = -1.0;  // the old floor's, until the frontier node speaks of the new map
       if (!clearFrontierBlacklist())
         NODELET_WARN("explorer: the frontier blacklist service did not clear its blacklist for the new exploration");
     }

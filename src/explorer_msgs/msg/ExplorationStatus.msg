@@ -10,7 +10,7 @@ uint8 COMPLETE = 6
 uint8 FAILED = 7
 uint8 STOPPED = 8
 uint8 state
-string outcome                      # typed outcome: running, complete, no_frontiers, all_blacklisted, planner_failed, blocked, no_progress, stalled, boxed_in, max_time, stopped
+string outcome                      # typed outcome: running, complete, no_frontiers, all_blacklisted, planner_failed, blocked, no_progress, stalled, cut_off, max_time, stopped
 geometry_msgs/PoseStamped goal
 uint32 frontiers_left
 float64 known_area                  # [m2]

@@ -260,7 +260,8 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     Outcome o = Outcome::kComplete;
     constexpr double kFreshFrontiersWait = 3.0;  // [s] for the frontier node to republish
     // The robot drove here from where it could reach far more: the map closed the way it came.
-    const bool cut_off = params_.cut_off_share > 0.0 && in.reachable_area >= 0.0 && max_reachable_area_ > 0.0 &&
+    // (With no area known yet the most is -1, and no area >= 0 is below a share of it.)
+    const bool cut_off = params_.cut_off_share > 0.0 && in.reachable_area >= 0.0 &&
                          in.reachable_area < params_.cut_off_share * max_reachable_area_;
     if (in.unreachable_frontiers > 0)
     {

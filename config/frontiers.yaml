@@ -29,8 +29,9 @@ viewpoint_margin: 0.10       # [m] = the planner's safety_margin: a viewpoint wi
 sensor_range: 4.0            # [m]
 gain_rays: 90
 gain_closes_gaps: true       # unknown runs of at most gain_wall_gap between two obstacle cells of a
-gain_wall_gap: 2.0           # [m] row or column, nothing free beside them, stop the rays: an unseen
-                             # stretch of wall (behind a desk against it) does not let them out
+gain_wall_gap: 2.0           # [m] row or column stop the rays: an unseen stretch of wall (behind a
+                             # desk against it) does not let them out. Not an opening: a run with a
+                             # free cell beside it, or stacked on such a run (a door in a thick wall)
 
 # Selection: nearest | farthest | combined (paper's comparison) | tour; combined cost =
 # w_dist * path [m] + w_orient * heading change [rad] - w_gain * gain [m^2] - w_size * length [m];

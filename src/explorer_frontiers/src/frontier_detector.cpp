@@ -1085,10 +1085,50 @@ void setBits(uint64_t* row, int lo, int hi)
   for (int k = lo >> 6; k <= hi >> 6; ++k)
     row[k] |= rangeMask(k, lo, hi);
 }
+
+/// Opens every closed run stacked on an open one (a run of the next line that overlaps it), to a
+/// fixpoint: sweeps up and down until nothing changes. `runs` is sorted by (line, lo), and the runs
+/// of one line are disjoint, so the overlaps of two lines are found by one merge.
+void openStackedRuns(std::vector<WallGapRun>& runs, int lines, std::vector<std::size_t>& start)
+{
+  start.assign(static_cast<std::size_t>(lines) + 1, 0);
+  for (const WallGapRun& r : runs)
+    ++start[static_cast<std::size_t>(r.line) + 1];
+  for (int k = 0; k < lines; ++k)
+    start[k + 1] += start[k];
+  auto openFrom = [&](int line, int from) {
+    bool changed = false;
+    std::size_t j = start[from];
+    const std::size_t j_end = start[from + 1];
+    for (std::size_t i = start[line]; i < start[line + 1]; ++i)
+    {
+      WallGapRun& r = runs[i];
+      while (j < j_end && runs[j].hi < r.lo)
+        ++j;
+      if (r.open)
+        continue;
+      for (std::size_t m = j; m < j_end && runs[m].lo <= r.hi; ++m)
+        if (runs[m].open)
+        {
+          r.open = changed = true;
+          break;
+        }
+    }
+    return changed;
+  };
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (int line = 1; line < lines; ++line)
+      changed = openFrom(line, line - 1) || changed;
+    for (int line = lines - 2; line >= 0; --line)
+      changed = openFrom(line, line + 1) || changed;
+  }
+}
 }  // namespace
 
 void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int height, int words, int max_run,
-                   uint64_t* out, std::vector<int>& last, std::vector<uint64_t>& clean)
+                   uint64_t* out, WallGapScratch& scratch)
 {
   std::fill(out, out + static_cast<std::size_t>(words) * height, 0);
   if (max_run <= 0 || width <= 0)
@@ -1096,8 +1136,12 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
   const uint64_t last_mask = (width & 63) ? (1ull << (width & 63)) - 1 : ~0ull;
   // Columns: last[x] is the row of column x's last obstacle cell, and clean bit x says that only
   // unknown cells came after it (an obstacle sets it, a free cell clears it).
+  std::vector<int>& last = scratch.last;
+  std::vector<uint64_t>& clean = scratch.clean;
   last.assign(static_cast<std::size_t>(width), -1);
   clean.assign(static_cast<std::size_t>(words), 0);
+  scratch.rows.clear();
+  scratch.columns.clear();
   for (int y = 0; y < height; ++y)
   {
     const std::size_t o = static_cast<std::size_t>(y) * words;
@@ -1118,9 +1162,7 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
         for (int cy = y - gap; cy < y && !beside_free; ++cy)
           beside_free =
               anySet(free + static_cast<std::size_t>(cy) * words, std::max(0, x - 1), std::min(width - 1, x + 1));
-        if (!beside_free)
-          for (int cy = y - gap; cy < y; ++cy)
-            out[static_cast<std::size_t>(cy) * words + (x >> 6)] |= 1ull << (x & 63);
+        scratch.columns.push_back(WallGapRun{x, y - gap, y - 1, beside_free});
       }
       for (uint64_t m = occ; m; m &= m - 1)
       {
@@ -1128,17 +1170,37 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
         last[static_cast<std::size_t>(x)] = y;
         // A row run: the cells between this obstacle and the row's last one, all unknown.
         const int gap = x - row_last - 1;
-        // Not when a free cell lies beside the run (above or below it): that is an opening seen
+        // Open when a free cell lies beside the run (above or below it): that is an opening seen
         // from the side it opens onto (a 2 m gap between two wall ends), not a wall behind a block.
-        if (row_last >= 0 && gap >= 1 && gap <= max_run && allSet(un, row_last + 1, x - 1) &&
-            !(y > 0 && anySet(fr - words, row_last + 1, x - 1)) &&
-            !(y + 1 < height && anySet(fr + words, row_last + 1, x - 1)))
-          setBits(out + o, row_last + 1, x - 1);
+        if (row_last >= 0 && gap >= 1 && gap <= max_run && allSet(un, row_last + 1, x - 1))
+          scratch.rows.push_back(WallGapRun{y, row_last + 1, x - 1,
+                                            (y > 0 && anySet(fr - words, row_last + 1, x - 1)) ||
+                                                (y + 1 < height && anySet(fr + words, row_last + 1, x - 1))});
         row_last = x;
       }
       clean[k] = (clean[k] | occ) & ~fr[k];
     }
   }
+  // Rows come sorted by (row, lo); columns by the row where they end, so they are sorted by
+  // (column, lo) first (a counting sort on the column, stable in lo).
+  openStackedRuns(scratch.rows, height, scratch.start);
+  std::vector<WallGapRun>& cols = scratch.sorted;
+  cols.resize(scratch.columns.size());
+  scratch.start.assign(static_cast<std::size_t>(width) + 1, 0);
+  for (const WallGapRun& r : scratch.columns)
+    ++scratch.start[static_cast<std::size_t>(r.line) + 1];
+  for (int x = 0; x < width; ++x)
+    scratch.start[x + 1] += scratch.start[x];
+  for (const WallGapRun& r : scratch.columns)
+    cols[scratch.start[r.line]++] = r;
+  openStackedRuns(cols, width, scratch.start);
+  for (const WallGapRun& r : scratch.rows)
+    if (!r.open)
+      setBits(out + static_cast<std::size_t>(r.line) * words, r.lo, r.hi);
+  for (const WallGapRun& r : cols)
+    if (!r.open)
+      for (int cy = r.lo; cy <= r.hi; ++cy)
+        out[static_cast<std::size_t>(cy) * words + (r.line >> 6)] |= 1ull << (r.line & 63);
 }
 }  // namespace detail
 
@@ -1244,7 +1306,7 @@ void FrontierDetector::computeGain(std::vector<Frontier>& frontiers)
     walled_.resize(static_cast<std::size_t>(words_) * g.height);
     detail::closeWallGaps(free_.data(), unknown_.data(), g.width, g.height, words_,
                           static_cast<int>(std::floor(params_.gain_wall_gap / g.resolution + 1e-9)), walled_.data(),
-                          column_last_, column_clean_);
+                          wall_gap_scratch_);
   }
   for (Frontier& f : frontiers)
   {

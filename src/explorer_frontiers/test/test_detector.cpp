@@ -813,12 +813,47 @@ TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
   EXPECT_GT(door_closed, 3.0 * foot_closed);
 }
 
+TEST(Gain, AnOpeningBetweenTwoThickWallEndsKeepsItsGain)
+{
+  // The maze (explore_maze, 1 run in 22): a 1.9 m opening in a wall 3 cells (15 cm) thick, at the
+  // end of a wall that goes on up beside it. The opening's first row has the room's free cells
+  // below it and stays open; its second and third rows are runs between the same two wall ends
+  // with only unknown cells beside them. Closed as walls, they stopped every ray through the
+  // opening (a gain of 0.19 m2 instead of 4.1 m2), the frontier showed less than min_frontier_gain
+  // and the run ended `complete` at 0.24 of the maze. A run stacked on an open run of the same
+  // opening is open too.
+  OccupancyGrid g = makeGrid(200, 140, kUnknown, 0.05);
+  fillRect(g, 19, 19, 180, 82, kOccupied);
+  fillRect(g, 20, 20, 179, 79, kFree);     // the room, its top wall rows 80..82
+  fillRect(g, 100, 80, 137, 82, kUnknown);  // the opening: 38 cells, not seen from inside yet
+  fillRect(g, 98, 83, 99, 139, kOccupied);  // the wall that goes on up from its left end
+  auto doorGain = [&](bool closes) {
+    FrontierParams p = smallRobot();
+    p.gain_closes_gaps = closes;
+    FrontierPipeline pipe(p);
+    std::string err;
+    EXPECT_TRUE(pipe.setMap(g, err)) << err;
+    const FrontierResult r = pipe.update(at(g, 118, 50), 0.0);
+    EXPECT_EQ(r.status, ReachStatus::kOk) << r.message;
+    for (const Frontier& f : r.frontiers)
+      if (f.reachable && f.centroid_y > 3.8)
+        return f.information_gain;
+    ADD_FAILURE() << "no reachable frontier in the opening";
+    return -1.0;
+  };
+  const double open = doorGain(false), closed = doorGain(true);
+  std::printf("[gain] opening between thick wall ends: %.0f cells, %.0f with gaps closed\n", open, closed);
+  EXPECT_GT(open, 1000.0);
+  EXPECT_EQ(closed, open);
+}
+
 TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
 {
   // detail::closeWallGaps against the plain definition, on seeded random grids of rectangles
   // (widths that are not multiples of 64, runs across word boundaries, both directions).
   std::mt19937 rng(7);
   const explorer_core::OccupancyThresholds th;
+  int stacked = 0;  // runs open only for being stacked on an opening: the grids exercise the rule
   for (int trial = 0; trial < 40; ++trial)
   {
     const int w = 1 + static_cast<int>(rng() % 200), h = 1 + static_cast<int>(rng() % 90);
@@ -836,7 +871,13 @@ TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
       g.data[rng() % g.data.size()] = rng() % 2 ? kOccupied : kUnknown;
     // The definition: runs of 1..max_run unknown cells between two obstacle cells ...
     std::vector<uint8_t> expected(g.data.size(), 0);
+    struct Run
+    {
+      int line, a, b;  // the unknown cells a+1..b-1 of line `line`
+      bool open;
+    };
     auto scan = [&](int n, int len, auto cell) {
+      std::vector<Run> runs;
       for (int i = 0; i < n; ++i)
         for (int a = 0; a < len; ++a)
         {
@@ -847,15 +888,29 @@ TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
             ++b;
           if (!(b < len && th.isOccupied(g.data[cell(i, b)]) && b - a - 1 >= 1 && b - a - 1 <= max_run))
             continue;
-          // ... with no free cell beside the run (across it): an opening, not a wall.
+          // ... that are not openings: no free cell beside the run (across it) ...
           bool beside_free = false;
           for (int c = a + 1; c < b; ++c)
             for (int j : { i - 1, i + 1 })
               beside_free = beside_free || (j >= 0 && j < n && th.isFree(g.data[cell(j, c)]));
-          if (!beside_free)
-            for (int c = a + 1; c < b; ++c)
-              expected[cell(i, c)] = 1;
+          runs.push_back(Run{i, a, b, beside_free});
         }
+      // ... and not stacked on an opening: a run of the next line with a cell across one of its own.
+      for (bool changed = true; changed;)
+      {
+        changed = false;
+        for (Run& r : runs)
+          for (const Run& s : runs)
+            if (!r.open && s.open && std::abs(s.line - r.line) == 1 && s.a + 1 <= r.b - 1 && r.a + 1 <= s.b - 1)
+            {
+              r.open = changed = true;
+              ++stacked;
+            }
+      }
+      for (const Run& r : runs)
+        if (!r.open)
+          for (int c = r.a + 1; c < r.b; ++c)
+            expected[cell(r.line, c)] = 1;
     };
     scan(h, w, [&](int y, int x) { return static_cast<std::size_t>(y) * w + x; });
     scan(w, h, [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; });
@@ -864,15 +919,15 @@ TEST(Gain, WallGapsOnPackedRowsEqualARowAndColumnScanOfTheCells)
     for (int y = 0; y < h; ++y)
       explorer_core::packRow(g.data.data() + static_cast<std::size_t>(y) * w, w, th, &fr[y * words], &un[y * words],
                              nullptr);
-    std::vector<int> last;
-    std::vector<uint64_t> clean;
-    detail::closeWallGaps(fr.data(), un.data(), w, h, words, max_run, out.data(), last, clean);
+    detail::WallGapScratch scratch;
+    detail::closeWallGaps(fr.data(), un.data(), w, h, words, max_run, out.data(), scratch);
     int wrong = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         wrong += ((out[y * words + (x >> 6)] >> (x & 63)) & 1) != expected[static_cast<std::size_t>(y) * w + x];
     EXPECT_EQ(wrong, 0) << "trial " << trial << ": " << w << " x " << h << ", max_run " << max_run;
   }
+  EXPECT_GT(stacked, 20);
 }
 
 TEST(Reachability, ViewpointDistancesGoRoundWallsAndLeaveTheRobotsWavefront)

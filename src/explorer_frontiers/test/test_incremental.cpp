@@ -197,7 +197,9 @@ void checkRandomEdits(const std::string& map, int neighbourhood, unsigned seed, 
     }
   }
   if (p.narrow_frontiers && p.min_frontier_length > 0.0 && p.inflationRadius() > p.min_frontier_length / 2)
+  {
     EXPECT_GT(narrow_seen, 0u) << "no narrow frontier met: the test does not check their update";
+  }
 }
 }  // namespace
 

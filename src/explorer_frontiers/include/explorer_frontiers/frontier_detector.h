@@ -61,17 +61,37 @@ struct CellQueue
   std::size_t size{0};
   void grow();
 };
+/// One run of unknown cells between two obstacle cells: along row (or column) `line`, cells lo..hi.
+struct WallGapRun
+{
+  int line;
+  int lo;
+  int hi;
+  bool open;  ///< an opening, not a wall: free cells beside it, or stacked on an open run
+};
+
+/// Scratch buffers of closeWallGaps(), kept between calls.
+struct WallGapScratch
+{
+  std::vector<int> last;
+  std::vector<uint64_t> clean;
+  std::vector<WallGapRun> rows, columns, sorted;
+  std::vector<std::size_t> start;
+};
+
 /**
  * Gaps in known walls, on packed rows (`words` 64-bit words a row, bit x of a row = column x):
  * `out` gets the unknown cells of every run of 1..max_run unknown cells between two obstacle
- * cells of one row or one column that has no free cell beside it (in the rows above and below a
- * row's run, the columns left and right of a column's run: an opening seen from the side it opens
- * onto is not a wall). An obstacle cell is neither free nor unknown (bits past `width`
- * are neither). `last` and `clean` are scratch buffers, resized here. Cost: a few word operations a
- * row plus work per obstacle cell.
+ * cells of one row or one column that is not an opening. A run is an opening when a free cell lies
+ * beside it (in the rows above and below a row's run, the columns left and right of a column's
+ * run: the opening seen from the side it opens onto), or when it is stacked on an opening: a run
+ * of the next row (column) that overlaps it and is an opening, so that the second and third rows
+ * of an opening between two wall ends 15 cm thick are not walls either. An obstacle cell is neither
+ * free nor unknown (bits past `width` are neither). Cost: a few word operations a row plus work
+ * per obstacle cell and per run.
  */
 void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int height, int words, int max_run,
-                   uint64_t* out, std::vector<int>& last, std::vector<uint64_t>& clean);
+                   uint64_t* out, WallGapScratch& scratch);
 }  // namespace detail
 
 /**
@@ -147,8 +167,8 @@ const char* toString(ReachStatus s);
  *  5. Information gain. From each reachable viewpoint only, gain_rays rays to sensor_range count
  *     the distinct unknown cells that are not hidden behind an obstacle; for a narrow frontier,
  *     only those within the bounding box of the known cells. With gain_closes_gaps, unknown runs
- *     of at most gain_wall_gap between two obstacle cells of a row or column, with no free cell
- *     beside them, stop the rays of the other frontiers as obstacles do.
+ *     of at most gain_wall_gap between two obstacle cells of a row or column that are not an
+ *     opening (detail::closeWallGaps) stop the rays of the other frontiers as obstacles do.
  *
  * Cost: detection is one pass over the grid that packs each row 64 cells to a word
  * (explorer_core/bit_rows.h) and derives, a few word operations per 64 cells, the packed
@@ -282,8 +302,7 @@ private:
   std::vector<uint64_t> dilated_;   ///< free but inside the dilated obstacles, not on the border
   std::vector<uint64_t> edge_;      ///< frontier cells (as frontier_) but inside the dilated obstacles
   std::vector<uint64_t> walled_;    ///< scratch of computeGain(): unknown cells in short wall gaps
-  std::vector<int> column_last_;          ///< scratch of detail::closeWallGaps()
-  std::vector<uint64_t> column_clean_;    ///< scratch of detail::closeWallGaps()
+  detail::WallGapScratch wall_gap_scratch_;  ///< scratch of detail::closeWallGaps()
   std::vector<uint64_t> visited_;   ///< cells the last wavefront reached (their dist_ is valid)
   std::vector<uint64_t> flood_;     ///< scratch of update(): cells already gathered (all 0 between calls)
   std::vector<uint64_t> unknown_h_;  ///< ring of 3 rows of unknown_ dilated by one cell horizontally

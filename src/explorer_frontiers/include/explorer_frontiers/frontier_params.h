@@ -69,9 +69,10 @@ struct FrontierParams
   /// Gaps in known walls stop the rays and do not count, so that a gain does not run on through an
   /// unseen stretch of wall into the unknown behind it (the outside of the building behind a desk
   /// against its outer wall): unknown runs of at most gain_wall_gap between two known obstacle
-  /// cells of one grid row or column with no free cell beside them (a straight wall hidden behind
-  /// a block; an opening between two wall ends, seen from the side it opens onto, has free cells
-  /// beside it and stays open). Narrow frontiers keep their rays: their gain is bounded by the
+  /// cells of one grid row or column that are not an opening (a straight wall hidden behind a
+  /// block). An opening between two wall ends, seen from the side it opens onto, has free cells
+  /// beside its first row, and its rows deeper in the wall are stacked on that one: it stays open
+  /// (detail::closeWallGaps). Narrow frontiers keep their rays: their gain is bounded by the
   /// known extent instead. false: only known obstacles stop the rays.
   bool gain_closes_gaps{true};
   double gain_wall_gap{2.0};  ///< [m]

@@ -336,6 +336,7 @@ LoopCommand ExplorationLoop::selectGoal(const LoopInputs& in, LoopCommand cmd)
     return cmd;
   }
   ever_had_frontiers_ = true;
+  keeping_goal_ = false;
   unreachable_escapes_ = 0;
   unreachable_wait_until_ = -1.0;
   goal_ = best->viewpoint;
@@ -538,7 +539,23 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
   if (in.frontiers)
   {
     const auto& fs = *in.frontiers;
-    if (!frontierStillThere(in))
+    const bool still_there = frontierStillThere(in);
+    if (!still_there && in.goal_status == GoalStatus::kActive && in.unreachable_frontiers > 0 &&
+        bestEligible(fs, in.now) == nullptr)
+    {
+      // Gone from the frontier node's reach while the planner follows a path to it, with nothing
+      // else to take and frontiers unreachable from here: the goal is kept. The wavefront keeps no slack; the planner does (its
+      // keep_margin_slack), and a door whose jambs are mapped a cell thicker as the robot comes up
+      // to it closes to the wavefront while the planner still drives through it. Cancelling there
+      // and looking again from the door ended doors_a seed 3 `complete` at 0.81 of the floor, the
+      // rooms beyond the door "unreachable". The planner fails the goal if it cannot be reached,
+      // and the next look is from the far side of the door.
+      cmd.kept_goal = !keeping_goal_;
+      keeping_goal_ = true;
+      return cmd;
+    }
+    keeping_goal_ = false;
+    if (!still_there)
     {
       // The frontier was explored (or moved): a new goal, no blame.
       consecutive_failures_ = 0;

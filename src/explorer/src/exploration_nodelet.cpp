@@ -519,6 +519,10 @@ private:
     else if (cmd.escape_for_unreachable)
       NODELET_WARN("explorer: %zu frontiers left, none reachable from (%.2f, %.2f): an escape move, then a fresh look",
                    in.unreachable_frontiers, pose.x, pose.y);
+    else if (cmd.kept_goal && loop_->goal())
+      NODELET_INFO("explorer: the goal's frontier is out of the frontier node's reach from (%.2f, %.2f), and %zu "
+                   "frontiers left are unreachable: driving on to (%.2f, %.2f), the planner's path", pose.x, pose.y,
+                   in.unreachable_frontiers, loop_->goal()->x, loop_->goal()->y);
     else if (cmd.escape)
       NODELET_WARN("explorer: stalled (no new area and no approach for %.0f s, stall %u): giving up the goal",
                    loop_params_.stall_timeout, loop_->stalls());

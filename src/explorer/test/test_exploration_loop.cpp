@@ -357,7 +357,9 @@ TEST(ExplorationLoop, CutOffFromWhereItCameItGoesFartherBackEachTimeAndNeverCall
 TEST(ExplorationLoop, AGoalTakenUpAgainAfterTheEscapeMoveGetsTheWholeTimeout)
 {
   // The robot approaches A to 1 m; A's frontier drops out of reach (a door the dilated map
-  // closes), so the loop waits and asks for the escape move, which backs the robot off to 2 m.
+  // closes) while no path to it is followed (the planner has not taken it up again: with one
+  // followed, the goal is kept, the test below), so the loop waits and asks for the escape move,
+  // which backs the robot off to 2 m.
   // A is reachable again: a fresh approach, with the whole progress timeout from then, not the
   // rest of the timeout of the first approach.
   LoopParams p = testParams();
@@ -365,7 +367,7 @@ TEST(ExplorationLoop, AGoalTakenUpAgainAfterTheEscapeMoveGetsTheWholeTimeout)
   ExplorationLoop loop{p};
   ASSERT_TRUE(loop.step(ready(0.0, {kA})).send_goal);
   loop.step(ready(5.0, {kA}, GoalStatus::kActive, Pose2D{2, 0, 0}));
-  LoopInputs in = ready(10.0, {}, GoalStatus::kActive, Pose2D{2, 0, 0});
+  LoopInputs in = ready(10.0, {}, GoalStatus::kNone, Pose2D{2, 0, 0});
   in.unreachable_frontiers = 1;
   EXPECT_TRUE(loop.step(in).cancel_goal);  // the goal's frontier is gone from here
   in = ready(13.5, {}, GoalStatus::kNone, Pose2D{2, 0, 0});
@@ -969,4 +971,57 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(ExplorationLoop, AGoalWhoseFrontierLeftTheWavefrontsReachIsKeptWhileNothingElseIsSelectable)
+{
+  // doors_a seed 3: driving up to a 0.5 m door, the robot maps its jambs a cell thicker and the
+  // frontier node's wavefront no longer passes it; the goal's (narrow) frontier beyond the door
+  // leaves the message and the others there are unreachable. The planner still follows its path
+  // through the door. Cancelling there and looking from the door ended the run complete at 0.81.
+  // (Without a followed path, status none, the goal is dropped: the test above.)
+  ExplorationLoop loop{testParams()};
+  loop.step(ready(0.0, {kA}));
+  loop.step(ready(1.0, {kA}, GoalStatus::kActive, Pose2D{1, 0, 0}));
+  LoopInputs in = ready(2.0, {}, GoalStatus::kActive, Pose2D{2, 0, 0});
+  in.unreachable_frontiers = 3;
+  in.all_frontiers = {Pose2D{6, 2, 0}, Pose2D{7, -2, 0}, Pose2D{9, 0, 0}};
+  auto cmd = loop.step(in);
+  EXPECT_TRUE(cmd.kept_goal);
+  EXPECT_FALSE(cmd.cancel_goal);
+  EXPECT_FALSE(cmd.escape);
+  EXPECT_FALSE(cmd.finished);
+  ASSERT_TRUE(loop.goal());
+  EXPECT_DOUBLE_EQ(loop.goal()->x, 3.0);
+  EXPECT_EQ(loop.state(), LoopState::kFollowing);
+  in.now = 2.5;
+  cmd = loop.step(in);
+  EXPECT_FALSE(cmd.kept_goal);  // said once per stretch
+  EXPECT_FALSE(cmd.cancel_goal);
+  // Through the door, the rooms beyond are in reach again: one of them is taken.
+  in = ready(3.0, {FrontierGoal{Pose2D{6, 2, 0}, 2.0}}, GoalStatus::kActive, Pose2D{2.8, 0, 0});
+  cmd = loop.step(in);
+  ASSERT_TRUE(cmd.send_goal);
+  EXPECT_DOUBLE_EQ(cmd.send_goal->x, 6.0);
+  EXPECT_EQ(cmd.why, "the last goal's frontier was explored or moved");
+  // Once the goal is reached, what is left is judged as ever: unreachable frontiers get the
+  // fresh look and the escape move, never a completion on the spot.
+  in = ready(8.0, {}, GoalStatus::kSucceeded, Pose2D{6, 2, 0});
+  in.unreachable_frontiers = 2;
+  cmd = loop.step(in);
+  EXPECT_FALSE(cmd.finished);
+  EXPECT_EQ(loop.state(), LoopState::kSelecting);
+}
+
+TEST(ExplorationLoop, AGoalWhoseFrontierWasExploredIsCancelledWhenNoneIsUnreachable)
+{
+  // The goal's frontier is gone and nothing is unreachable: explored, and the run is complete.
+  ExplorationLoop loop{testParams()};
+  loop.step(ready(0.0, {kA}));
+  loop.step(ready(1.0, {kA}, GoalStatus::kActive, Pose2D{1, 0, 0}));
+  const auto cmd = loop.step(ready(2.0, {}, GoalStatus::kActive, Pose2D{2, 0, 0}));
+  EXPECT_FALSE(cmd.kept_goal);
+  EXPECT_TRUE(cmd.cancel_goal);
+  EXPECT_TRUE(cmd.finished);
+  EXPECT_EQ(loop.outcome(), Outcome::kComplete);
 }

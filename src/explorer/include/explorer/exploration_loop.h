@@ -218,6 +218,10 @@ struct LoopCommand
   double escape_back{0.0};
   /// With escape_for_unreachable: the robot is cut off from where it came (LoopParams::cut_off_share).
   bool cut_off{false};
+  /// The goal's frontier left the frontier node's reach and nothing else is selectable: the goal
+  /// being driven to is kept, the planner judges whether it can be reached. Set at the first step
+  /// of such a stretch only (for the log).
+  bool kept_goal{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };
 
@@ -333,6 +337,7 @@ private:
   int blacklist_clears_{0};
   int unreachable_escapes_{0};  ///< escape moves since the last goal, for unreachable frontiers
   double max_reachable_area_{-1.0};  ///< [m^2] the most LoopInputs::reachable_area has been
+  bool keeping_goal_{false};  ///< the goal is kept although its frontier left the frontier node's reach
   double unreachable_wait_until_{-1.0};  ///< only unreachable frontiers: fresh ones awaited until then
   double retry_wait_until_{-1.0};  ///< after a clear: fresh frontiers are awaited until then
 };

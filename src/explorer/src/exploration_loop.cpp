@@ -544,12 +544,12 @@ LoopCommand ExplorationLoop::step(const LoopInputs& in)
         bestEligible(fs, in.now) == nullptr)
     {
       // Gone from the frontier node's reach while the planner follows a path to it, with nothing
-      // else to take and frontiers unreachable from here: the goal is kept. The wavefront keeps no slack; the planner does (its
-      // keep_margin_slack), and a door whose jambs are mapped a cell thicker as the robot comes up
-      // to it closes to the wavefront while the planner still drives through it. Cancelling there
-      // and looking again from the door ended doors_a seed 3 `complete` at 0.81 of the floor, the
-      // rooms beyond the door "unreachable". The planner fails the goal if it cannot be reached,
-      // and the next look is from the far side of the door.
+      // else to take and frontiers unreachable from here: the goal is kept. The wavefront keeps no
+      // slack; the planner does (its keep_margin_slack), and a door whose jambs are mapped a cell
+      // thicker as the robot comes up to it closes to the wavefront while the planner still drives
+      // through it. Cancelling there and looking again from the door ended doors_a seed 3
+      // `complete` at 0.81 of the floor, the rooms beyond the door "unreachable". The planner
+      // fails the goal if it cannot be reached, and the next look is from the far side of the door.
       cmd.kept_goal = !keeping_goal_;
       keeping_goal_ = true;
       return cmd;

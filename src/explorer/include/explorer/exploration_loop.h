@@ -218,9 +218,9 @@ struct LoopCommand
   double escape_back{0.0};
   /// With escape_for_unreachable: the robot is cut off from where it came (LoopParams::cut_off_share).
   bool cut_off{false};
-  /// The goal's frontier left the frontier node's reach and nothing else is selectable: the goal
-  /// being driven to is kept, the planner judges whether it can be reached. Set at the first step
-  /// of such a stretch only (for the log).
+  /// The goal's frontier left the frontier node's reach while the planner follows a path to it,
+  /// nothing else is selectable and some frontiers are unreachable: the goal is kept, the planner
+  /// judges whether it can be reached. Set at the first step of such a stretch only (for the log).
   bool kept_goal{false};
   bool finished{false};  ///< the loop reached kComplete, kFailed or kStopped in this step
 };

@@ -815,13 +815,13 @@ TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
 
 TEST(Gain, AnOpeningBetweenTwoThickWallEndsKeepsItsGain)
 {
-  // The maze (explore_maze, 1 run in 22): a 1.9 m opening in a wall 3 cells (15 cm) thick, at the
-  // end of a wall that goes on up beside it. The opening's first row has the room's free cells
-  // below it and stays open; its second and third rows are runs between the same two wall ends
-  // with only unknown cells beside them. Closed as walls, they stopped every ray through the
-  // opening (a gain of 0.19 m2 instead of 4.1 m2), the frontier showed less than min_frontier_gain
-  // and the run ended `complete` at 0.24 of the maze. A run stacked on an open run of the same
-  // opening is open too.
+  // The maze (explore_maze: a first attempt in CI, 1 of 3 runs at speed 4): a 1.9 m opening in
+  // a wall 3 cells (15 cm) thick, at the end of a wall that goes on up beside it. The opening's
+  // first row has the room's free cells below it and stays open; its second and third rows are
+  // runs between the same two wall ends with only unknown cells beside them. Closed as walls, they
+  // stopped every ray through the opening (a gain of 0.19 m2 instead of 4.1 m2), the frontier
+  // showed less than min_frontier_gain and the run ended `complete` at 0.24 of the maze. A run
+  // stacked on an open run of the same opening is open too.
   OccupancyGrid g = makeGrid(200, 140, kUnknown, 0.05);
   fillRect(g, 19, 19, 180, 82, kOccupied);
   fillRect(g, 20, 20, 179, 79, kFree);     // the room, its top wall rows 80..82

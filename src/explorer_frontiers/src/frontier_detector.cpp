@@ -1086,16 +1086,23 @@ void setBits(uint64_t* row, int lo, int hi)
     row[k] |= rangeMask(k, lo, hi);
 }
 
-/// Opens every closed run stacked on an open one (a run of the next line that overlaps it), to a
-/// fixpoint: sweeps up and down until nothing changes. `runs` is sorted by (line, lo), and the runs
-/// of one line are disjoint, so the overlaps of two lines are found by one merge.
-void openStackedRuns(std::vector<WallGapRun>& runs, int lines, std::vector<std::size_t>& start)
+/// start[line] = the number of runs on the lines before `line` (lines + 1 entries): where the runs
+/// of each line begin once they are sorted by line.
+void lineStarts(const std::vector<WallGapRun>& runs, int lines, std::vector<std::size_t>& start)
 {
   start.assign(static_cast<std::size_t>(lines) + 1, 0);
   for (const WallGapRun& r : runs)
     ++start[static_cast<std::size_t>(r.line) + 1];
   for (int k = 0; k < lines; ++k)
     start[k + 1] += start[k];
+}
+
+/// Opens every closed run stacked on an open one (a run of the next line that overlaps it), to a
+/// fixpoint: sweeps up and down until nothing changes. `runs` is sorted by (line, lo), and the runs
+/// of one line are disjoint, so the overlaps of two lines are found by one merge.
+void openStackedRuns(std::vector<WallGapRun>& runs, int lines, std::vector<std::size_t>& start)
+{
+  lineStarts(runs, lines, start);
   auto openFrom = [&](int line, int from) {
     bool changed = false;
     std::size_t j = start[from];
@@ -1186,11 +1193,7 @@ void closeWallGaps(const uint64_t* free, const uint64_t* unknown, int width, int
   openStackedRuns(scratch.rows, height, scratch.start);
   std::vector<WallGapRun>& cols = scratch.sorted;
   cols.resize(scratch.columns.size());
-  scratch.start.assign(static_cast<std::size_t>(width) + 1, 0);
-  for (const WallGapRun& r : scratch.columns)
-    ++scratch.start[static_cast<std::size_t>(r.line) + 1];
-  for (int x = 0; x < width; ++x)
-    scratch.start[x + 1] += scratch.start[x];
+  lineStarts(scratch.columns, width, scratch.start);
   for (const WallGapRun& r : scratch.columns)
     cols[scratch.start[r.line]++] = r;
   openStackedRuns(cols, width, scratch.start);

@@ -761,6 +761,20 @@ TEST(Gain, MoreUnknownVisibleMeansMoreGain)
   EXPECT_EQ(&r.frontiers[r.selected], hall);  // the combined cost prefers the hall
 }
 
+namespace
+{
+/// The ranked frontiers of `g` for a small robot at `robot`, with wall gaps closed or not.
+FrontierResult rankedWithGapClosing(const OccupancyGrid& g, const Pose2D& robot, bool closes)
+{
+  FrontierParams p = smallRobot();
+  p.gain_closes_gaps = closes;
+  FrontierPipeline pipe(p);
+  std::string err;
+  EXPECT_TRUE(pipe.setMap(g, err)) << err;
+  return pipe.update(robot, 0.0);
+}
+}  // namespace
+
 TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
 {
   // A room (5 cm cells) against the outside of the building (all unknown below y = 39). A block
@@ -778,12 +792,7 @@ TEST(Gain, AStretchOfWallHiddenBehindABlockDoesNotLetTheRaysOutButADoorDoes)
   fillRect(g, 70, 40, 79, 49, kUnknown);      // the shadows beside its feet
   fillRect(g, 110, 40, 119, 49, kUnknown);
   auto gains = [&](bool closes, double& foot, double& door) {
-    FrontierParams p = smallRobot();
-    p.gain_closes_gaps = closes;
-    FrontierPipeline pipe(p);
-    std::string err;
-    ASSERT_TRUE(pipe.setMap(g, err)) << err;
-    const FrontierResult r = pipe.update(at(g, 100, 80), 0.0);
+    const FrontierResult r = rankedWithGapClosing(g, at(g, 100, 80), closes);
     ASSERT_EQ(r.status, ReachStatus::kOk) << r.message;
     foot = door = -1.0;
     for (const Frontier& f : r.frontiers)
@@ -828,12 +837,7 @@ TEST(Gain, AnOpeningBetweenTwoThickWallEndsKeepsItsGain)
   fillRect(g, 100, 80, 137, 82, kUnknown);  // the opening: 38 cells, not seen from inside yet
   fillRect(g, 98, 83, 99, 139, kOccupied);  // the wall that goes on up from its left end
   auto doorGain = [&](bool closes) {
-    FrontierParams p = smallRobot();
-    p.gain_closes_gaps = closes;
-    FrontierPipeline pipe(p);
-    std::string err;
-    EXPECT_TRUE(pipe.setMap(g, err)) << err;
-    const FrontierResult r = pipe.update(at(g, 118, 50), 0.0);
+    const FrontierResult r = rankedWithGapClosing(g, at(g, 118, 50), closes);
     EXPECT_EQ(r.status, ReachStatus::kOk) << r.message;
     for (const Frontier& f : r.frontiers)
       if (f.reachable && f.centroid_y > 3.8)

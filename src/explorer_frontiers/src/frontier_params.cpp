@@ -83,6 +83,8 @@ bool FrontierParams::validate(std::string* why) const
   finite_nonneg("hysteresis_radius", hysteresis_radius);
   if (s.str().empty() && (tour_max_frontiers < 1 || tour_max_frontiers > 1000))
     s << "tour_max_frontiers " << tour_max_frontiers << " must be in [1, 1000]";
+  finite_nonneg("leftover_gain", leftover_gain);
+  finite_nonneg("leftover_detour", leftover_detour);
   if (why)
     *why = s.str();
   return s.str().empty();

@@ -106,9 +106,10 @@ FrontierResult FrontierPipeline::update(const explorer_core::Pose2D& robot, doub
                                                                                   params_.min_narrow_gain);
                                         }),
                          result.frontiers.end());
-  // The tour strategy's legs between viewpoints: one wavefront per frontier it tours.
+  // The legs between viewpoints: one wavefront per frontier the tour runs through, or from the
+  // best goal and each leftover near it (combined).
   FrontierSelector::ViewpointDistances distances;
-  if (params_.strategyEnum() == Strategy::kTour)
+  if (selector_.wantsDistances())
     distances = [&](const std::vector<int>& nodes) { return detector_.viewpointDistances(result.frontiers, nodes); };
   result.selected = selector_.select(result.frontiers, robot, grid_.geometry.resolution, now, distances);
   return result;

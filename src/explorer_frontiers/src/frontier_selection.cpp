@@ -113,6 +113,51 @@ void FrontierSelector::tourCosts(std::vector<Frontier>& frontiers, const std::ve
   }
 }
 
+bool FrontierSelector::wantsDistances() const
+{
+  return strategy_ == Strategy::kTour || (strategy_ == Strategy::kCombined && params_.leftover_gain > 0.0);
+}
+
+void FrontierSelector::leftoverCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group,
+                                     double resolution, const ViewpointDistances& distances)
+{
+  int best = -1;
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+    if (group[i] == 0 && (best < 0 || frontiers[i].cost < frontiers[best].cost))
+      best = static_cast<int>(i);
+  if (best < 0)
+    return;
+  const Frontier& g = frontiers[best];
+  // The detour is at least 2 (d_f - d_g) (triangle inequality): farther candidates cannot qualify.
+  std::vector<int> nodes{best};
+  for (std::size_t i = 0; i < frontiers.size(); ++i)
+  {
+    const Frontier& f = frontiers[i];
+    if (static_cast<int>(i) != best && group[i] == 0 &&
+        f.information_gain * resolution * resolution <= params_.leftover_gain &&
+        f.path_distance <= g.path_distance + 0.5 * params_.leftover_detour)
+      nodes.push_back(static_cast<int>(i));
+  }
+  const std::size_t m = nodes.size();
+  if (m < 2)
+    return;
+  std::vector<double> legs = distances ? distances(nodes) : std::vector<double>();
+  const double g_cost = g.cost;
+  for (std::size_t a = 1; a < m; ++a)
+  {
+    Frontier& f = frontiers[nodes[a]];
+    double leg = legs.size() == m * m ? legs[a] : std::numeric_limits<double>::infinity();
+    if (!std::isfinite(leg))  // no path between them (or no legs): the lower bound, at most via the robot
+      leg = std::max(std::hypot(f.viewpoint.x - g.viewpoint.x, f.viewpoint.y - g.viewpoint.y),
+                     std::abs(f.path_distance - g.path_distance));
+    leg = std::min(leg, f.path_distance + g.path_distance);
+    const double detour = f.path_distance + leg - g.path_distance;
+    // From g the robot would be farther from f than it is now: f is left behind.
+    if (leg > f.path_distance && detour <= params_.leftover_detour)
+      f.cost = std::min(f.cost, g_cost + params_.w_dist * (detour - params_.leftover_detour));
+  }
+}
+
 int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution,
                              double now, const ViewpointDistances& distances)
 {
@@ -163,6 +208,8 @@ int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_co
     if (keep < frontiers.size())
       frontiers[keep].cost -= params_.hysteresis_margin;
   }
+  if (strategy_ == Strategy::kCombined && params_.leftover_gain > 0.0)
+    leftoverCosts(frontiers, group, resolution, distances);
   for (std::size_t i = 0; i < frontiers.size(); ++i)
     if (group[i] == 2)
       frontiers[i].cost = std::numeric_limits<double>::infinity();

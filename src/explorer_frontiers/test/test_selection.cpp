@@ -31,6 +31,7 @@ FrontierParams withStrategy(const std::string& s)
   p.strategy = s;
   p.min_distance = 0.0;
   p.hysteresis_margin = 0.0;
+  p.leftover_gain = 0.0;  // the paper's costs; the leftovers have tests of their own
   return p;
 }
 
@@ -308,4 +309,128 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+namespace
+{
+FrontierParams withLeftovers()
+{
+  FrontierParams p = withStrategy("combined");
+  p.leftover_gain = 4.0;
+  p.leftover_detour = 4.0;
+  return p;
+}
+}  // namespace
+
+TEST(Leftovers, ASmallFrontierTheBestGoalLeavesBehindIsTakenFirst)
+{
+  // Robot at the origin facing +x. G: 4 m ahead, 30 m^2 to see. S: 1.5 m behind, 2 m^2 (a corner).
+  // The paper's cost takes G (1.0 against 2.87) and leaves S behind: from G it is 5.5 m away.
+  // Clearing S first costs 1.5 + 5.5 - 4 = 3 m more path, within the 4 m allowed.
+  const Pose2D robot{0, 0, 0};
+  auto make = [] { return std::vector<Frontier>{frontierAt(4, 0, 4.0, 3000), frontierAt(-1.5, 0, 1.5, 200)}; };
+  {
+    FrontierSelector paper(withStrategy("combined"));
+    auto fs = make();
+    ASSERT_EQ(paper.select(fs, robot, kRes, 0.0), 0);
+    EXPECT_NEAR(fs[0].viewpoint.x, 4.0, 1e-12);
+  }
+  FrontierSelector sel(withLeftovers());
+  EXPECT_TRUE(sel.wantsDistances());
+  auto fs = make();
+  ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, -1.5, 1e-12);
+  // G's cost, 4 - 3 = 1, plus the detour less the allowance: 1 + (3 - 4) = 0.
+  EXPECT_NEAR(fs[0].cost, 0.0, 1e-9);
+  EXPECT_NEAR(fs[1].cost, 1.0, 1e-9);
+}
+
+TEST(Leftovers, TheLegsBetweenViewpointsDecideTheDetour)
+{
+  // S 2.4 m behind the robot (round a box), G 4 m ahead. Without legs, the lower bound of the way
+  // from G to S, max(5.5 straight, 1.6), makes the detour 2.4 + 5.5 - 4 = 3.9 m: S first. The
+  // caller's leg goes round a wall, 6.5 m: a detour of 4.9 m, more than the 4 m allowed, so G
+  // stays first. The caller is asked for the legs from G to the candidates, G first.
+  const Pose2D robot{0, 0, 0};
+  auto make = [] { return std::vector<Frontier>{frontierAt(4, 0, 4.0, 3000), frontierAt(-1.5, 0, 2.4, 200)}; };
+  std::vector<Frontier> fs = make();
+  FrontierSelector sel(withLeftovers());
+  ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, -1.5, 1e-12);
+
+  fs = make();
+  std::vector<std::vector<int>> asked;
+  const auto legs = [&](const std::vector<int>& nodes) {
+    asked.push_back(nodes);
+    const std::size_t m = nodes.size();
+    std::vector<double> c(m * m, 6.5);
+    for (std::size_t a = 0; a < m; ++a)
+      c[a * m + a] = 0.0;
+    return c;
+  };
+  FrontierSelector with_legs(withLeftovers());
+  ASSERT_EQ(with_legs.select(fs, robot, kRes, 0.0, legs), 0);
+  ASSERT_EQ(asked.size(), 1u);
+  ASSERT_EQ(asked[0].size(), 2u);
+  EXPECT_EQ(asked[0][0], 0);  // G first: one wavefront from it reaches every candidate
+  EXPECT_EQ(asked[0][1], 1);
+  EXPECT_NEAR(fs[0].viewpoint.x, 4.0, 1e-12);
+  EXPECT_NEAR(fs[1].viewpoint.x, -1.5, 1e-12);
+}
+
+TEST(Leftovers, OnlySmallFrontiersThatAreLeftBehindAndCheapToClearAreTakenFirst)
+{
+  const Pose2D robot{0, 0, 0};
+  struct Row
+  {
+    const char* what;
+    Frontier other;
+    bool first;
+  };
+  const Row rows[] = {
+      {"small, behind, 3 m detour", frontierAt(-1.5, 0, 1.5, 200), true},
+      {"small at the gain limit", frontierAt(-1.5, 0, 1.5, 400), true},
+      {"larger than leftover_gain: a room to explore, not a corner", frontierAt(-1.5, 0, 1.5, 401), false},
+      {"small but 5 m of detour", frontierAt(-2.0, 0, 2.5, 200), false},
+      {"small, beyond G on the way: G does not leave it behind", frontierAt(5.5, 0.5, 5.6, 200), false},
+      {"small, beside the way to G: 1.8 m from G, 2.7 m from the robot", frontierAt(2.5, 1, 2.7, 200), false},
+  };
+  for (const Row& r : rows)
+  {
+    std::vector<Frontier> fs{frontierAt(4, 0, 4.0, 3000), r.other};
+    FrontierSelector sel(withLeftovers());
+    ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0) << r.what;
+    EXPECT_EQ(fs[0].viewpoint.x == r.other.viewpoint.x, r.first) << r.what;
+  }
+}
+
+TEST(Leftovers, TheSmallestDetourFirstAndOffWhenLeftoverGainIsZero)
+{
+  // Two corners behind the robot: A 1 m back (detour 1 + 5 - 4 = 2 m), B 1.5 m back (3 m).
+  const Pose2D robot{0, 0, 0};
+  auto make = [] {
+    return std::vector<Frontier>{frontierAt(4, 0, 4.0, 3000), frontierAt(-1.5, 0, 1.5, 100),
+                                 frontierAt(-1.0, 0, 1.0, 100)};
+  };
+  FrontierSelector sel(withLeftovers());
+  auto fs = make();
+  ASSERT_EQ(sel.select(fs, robot, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, -1.0, 1e-12);
+  EXPECT_NEAR(fs[1].viewpoint.x, -1.5, 1e-12);
+  EXPECT_NEAR(fs[2].viewpoint.x, 4.0, 1e-12);
+  FrontierParams off = withLeftovers();
+  off.leftover_gain = 0.0;
+  FrontierSelector paper(off);
+  EXPECT_FALSE(paper.wantsDistances());
+  fs = make();
+  ASSERT_EQ(paper.select(fs, robot, kRes, 0.0), 0);
+  EXPECT_NEAR(fs[0].viewpoint.x, 4.0, 1e-12);
+  // The nearest and farthest strategies never have leftovers.
+  for (const char* s : {"nearest", "farthest"})
+  {
+    FrontierParams q = withLeftovers();
+    q.strategy = s;
+    FrontierSelector other(q);
+    EXPECT_FALSE(other.wantsDistances()) << s;
+  }
 }

@@ -89,6 +89,11 @@ struct FrontierParams
   /// tour: the tour runs through this many selectable frontiers, the nearest by path distance (one
   /// wavefront each); the others rank after them
   int tour_max_frontiers{40};
+  /// combined: a frontier showing at most this much unknown area [m^2] (a corner behind a jamb, a
+  /// closet: cleared by one visit) that the best goal would leave behind is a leftover, taken first
+  /// when that costs at most leftover_detour more path; 0 = off
+  double leftover_gain{4.0};
+  double leftover_detour{4.0};  ///< [m] the most extra path a leftover may cost before the best goal
 
   /// Refuses inconsistent values; `why` names the parameter and its value.
   bool validate(std::string* why = nullptr) const;
@@ -131,6 +136,8 @@ struct FrontierParams
     get("hysteresis_margin", hysteresis_margin);
     get("hysteresis_radius", hysteresis_radius);
     get("tour_max_frontiers", tour_max_frontiers);
+    get("leftover_gain", leftover_gain);
+    get("leftover_detour", leftover_detour);
   }
 };
 

@@ -110,8 +110,9 @@ public:
    * when no frontier is selectable. Frontiers need reachability and gain already computed.
    * @param resolution map cell size [m] (gain cells -> m^2)
    * @param now caller's time [s] for the blacklist
-   * @param distances for the tour strategy; without it the legs between viewpoints are their
-   *        lower bound from the robot's path distances, max(straight line, |d_i - d_j|)
+   * @param distances for the tour strategy and the leftovers (wantsDistances()); without it the
+   *        legs between viewpoints are their lower bound from the robot's path distances,
+   *        max(straight line, |d_i - d_j|)
    */
   int select(std::vector<Frontier>& frontiers, const explorer_core::Pose2D& robot, double resolution, double now,
              const ViewpointDistances& distances = {});
@@ -122,9 +123,22 @@ public:
   void resetHysteresis() { has_previous_ = false; }
   bool hasPrevious() const { return has_previous_; }
 
+  /// True when select() asks for the legs between viewpoints: the tour strategy, and combined with
+  /// leftovers on (the legs between the best goal and the leftovers near it).
+  bool wantsDistances() const;
+
 private:
   /// The tour strategy's cost of every selectable frontier (group 0 or 1).
   void tourCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group, const ViewpointDistances& distances);
+  /**
+   * combined: the leftovers of the best frontier g of group 0 (after hysteresis). A leftover f is
+   * another frontier of group 0 with a gain of at most leftover_gain that g leaves behind (the leg
+   * L(g, f) is longer than the robot's own path to f) and that costs at most leftover_detour more
+   * path to clear first: detour = d_f + L(f, g) - d_g. Its cost becomes g's cost + w_dist * (detour -
+   * leftover_detour), so it ranks before g, the smallest detour first.
+   */
+  void leftoverCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group, double resolution,
+                     const ViewpointDistances& distances);
 
   FrontierParams params_;
   Strategy strategy_;

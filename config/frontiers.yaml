@@ -46,8 +46,9 @@ min_distance: 1.0            # [m] frontiers at least this far (path) are prefer
 hysteresis_margin: 0.5       # keep the previous goal unless another is cheaper by this much
 hysteresis_radius: 0.5       # [m] frontiers within this of the previous goal count as the same
 tour_max_frontiers: 40       # tour: through this many, the nearest (one wavefront each); the rest rank after
-leftover_gain: 4.0           # [m2] combined: a frontier showing at most this (a corner, a closet) that the best
+leftover_gain: 0.0           # [m2] combined: a frontier showing at most this (a corner, a closet) that the best
                              # goal would leave behind is taken first when that costs at most ...; 0 = off
+                             # (4 and 4 m: no better on the 75-run corpus, docs/RESULTS.md)
 leftover_detour: 4.0         # [m] ... this much more path (docs/frontiers.md, "Selection")
 
 # Nodelet only.

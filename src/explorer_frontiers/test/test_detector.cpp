@@ -1028,6 +1028,42 @@ TEST(Reachability, ThePipelinesTourTakesTheCorridorsFarEndBeforeTheOpeningNearby
   EXPECT_LT(tour.x, 0.5);
 }
 
+TEST(Reachability, ThePipelineTakesTheCornerBehindTheRobotBeforeTheRoomAhead)
+{
+  // A corridor along x (y 1.1-2.0 m). Below it, 1.2-2.0 m along, a pocket of 0.8 m2 is unknown (its
+  // frontier shows 0.9 m2); above it, 5.5-8.5 m along, a room (8.7 m2 within sensor range). The
+  // robot stands at 3.35 m facing +x, 1.7 m from the pocket's viewpoint and 3.7 m from the room's.
+  // The paper's cost takes the room ahead and leaves the pocket behind, to come back for it later.
+  // With leftovers on, clearing the pocket first costs 3.4 m more path (less than 4): pocket first.
+  OccupancyGrid g = makeGrid(100, 60, kOccupied);
+  fillRect(g, 1, 11, 98, 20, kFree);
+  fillRect(g, 12, 1, 20, 10, kUnknown);
+  fillRect(g, 55, 21, 85, 58, kUnknown);
+  const auto first = [&](double leftover_gain) {
+    FrontierParams p = smallRobot();
+    p.min_distance = 0.0;
+    p.leftover_gain = leftover_gain;
+    p.leftover_detour = 4.0;
+    FrontierPipeline pipe(p);
+    std::string err;
+    EXPECT_TRUE(pipe.setMap(g, err)) << err;
+    EXPECT_EQ(pipe.clusters().size(), 2u);
+    const FrontierResult r = pipe.update(Pose2D{3.35, 1.55, 0.0}, 0.0);
+    EXPECT_EQ(r.status, ReachStatus::kOk) << r.message;
+    EXPECT_EQ(r.selected, 0);
+    EXPECT_EQ(r.frontiers.size(), 2u);
+    return r.frontiers;
+  };
+  const std::vector<Frontier> paper = first(0.0);
+  ASSERT_EQ(paper.size(), 2u);
+  EXPECT_GT(paper[0].viewpoint.x, 5.5);
+  const std::vector<Frontier> leftovers = first(4.0);
+  ASSERT_EQ(leftovers.size(), 2u);
+  EXPECT_LT(leftovers[0].viewpoint.x, 2.1);
+  EXPECT_LT(leftovers[0].information_gain * 0.01, 4.0);   // the pocket is small...
+  EXPECT_GT(leftovers[1].information_gain * 0.01, 4.0);   // ... the room is not
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

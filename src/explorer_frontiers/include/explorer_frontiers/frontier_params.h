@@ -91,8 +91,9 @@ struct FrontierParams
   int tour_max_frontiers{40};
   /// combined: a frontier showing at most this much unknown area [m^2] (a corner behind a jamb, a
   /// closet: cleared by one visit) that the best goal would leave behind is a leftover, taken first
-  /// when that costs at most leftover_detour more path; 0 = off
-  double leftover_gain{4.0};
+  /// when that costs at most leftover_detour more path; 0 = off (shipped: 4 measured no better,
+  /// docs/RESULTS.md)
+  double leftover_gain{0.0};
   double leftover_detour{4.0};  ///< [m] the most extra path a leftover may cost before the best goal
 
   /// Refuses inconsistent values; `why` names the parameter and its value.

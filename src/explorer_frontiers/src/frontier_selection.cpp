@@ -48,6 +48,20 @@ bool Blacklist::contains(double x, double y, double now) const
   return false;
 }
 
+namespace
+{
+/// The path distance between two viewpoints as the selection uses it: `leg` when finite, else (no
+/// path between them, or no distances at all) its lower bound max(straight line, |d_a - d_b|); and
+/// never more than the way through the robot's position, which exists.
+double legOrBound(const Frontier& a, const Frontier& b, double leg)
+{
+  if (!std::isfinite(leg))
+    leg = std::max(std::hypot(a.viewpoint.x - b.viewpoint.x, a.viewpoint.y - b.viewpoint.y),
+                   std::abs(a.path_distance - b.path_distance));
+  return std::min(leg, a.path_distance + b.path_distance);
+}
+}  // namespace
+
 FrontierSelector::FrontierSelector(const FrontierParams& params) : params_(params)
 {
   std::string why;
@@ -87,13 +101,7 @@ void FrontierSelector::tourCosts(std::vector<Frontier>& frontiers, const std::ve
     {
       const Frontier& fb = frontiers[nodes[b]];
       double& c = legs[a * m + b];
-      // Without a path between them (or without distances at all): the lower bound, and never more
-      // than the way through the robot's position, which exists.
-      if (!std::isfinite(c))
-        c = a == b ? 0.0
-                   : std::max(std::hypot(fa.viewpoint.x - fb.viewpoint.x, fa.viewpoint.y - fb.viewpoint.y),
-                              std::abs(fa.path_distance - fb.path_distance));
-      c = std::min(c, fa.path_distance + fb.path_distance);
+      c = a == b && !std::isfinite(c) ? 0.0 : legOrBound(fa, fb, c);
     }
   }
   const std::vector<double> tour = explorer_frontiers::tourCosts(first, legs, m);
@@ -115,7 +123,12 @@ void FrontierSelector::tourCosts(std::vector<Frontier>& frontiers, const std::ve
 
 bool FrontierSelector::wantsDistances() const
 {
-  return strategy_ == Strategy::kTour || (strategy_ == Strategy::kCombined && params_.leftover_gain > 0.0);
+  return strategy_ == Strategy::kTour || leftoversOn();
+}
+
+bool FrontierSelector::leftoversOn() const
+{
+  return strategy_ == Strategy::kCombined && params_.leftover_gain > 0.0;
 }
 
 void FrontierSelector::leftoverCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group,
@@ -146,11 +159,8 @@ void FrontierSelector::leftoverCosts(std::vector<Frontier>& frontiers, const std
   for (std::size_t a = 1; a < m; ++a)
   {
     Frontier& f = frontiers[nodes[a]];
-    double leg = legs.size() == m * m ? legs[a] : std::numeric_limits<double>::infinity();
-    if (!std::isfinite(leg))  // no path between them (or no legs): the lower bound, at most via the robot
-      leg = std::max(std::hypot(f.viewpoint.x - g.viewpoint.x, f.viewpoint.y - g.viewpoint.y),
-                     std::abs(f.path_distance - g.path_distance));
-    leg = std::min(leg, f.path_distance + g.path_distance);
+    const double leg =
+        legOrBound(f, g, legs.size() == m * m ? legs[a] : std::numeric_limits<double>::infinity());
     const double detour = f.path_distance + leg - g.path_distance;
     // From g the robot would be farther from f than it is now: f is left behind.
     if (leg > f.path_distance && detour <= params_.leftover_detour)
@@ -208,7 +218,7 @@ int FrontierSelector::select(std::vector<Frontier>& frontiers, const explorer_co
     if (keep < frontiers.size())
       frontiers[keep].cost -= params_.hysteresis_margin;
   }
-  if (strategy_ == Strategy::kCombined && params_.leftover_gain > 0.0)
+  if (leftoversOn())
     leftoverCosts(frontiers, group, resolution, distances);
   for (std::size_t i = 0; i < frontiers.size(); ++i)
     if (group[i] == 2)

@@ -128,6 +128,8 @@ public:
   bool wantsDistances() const;
 
 private:
+  /// combined with leftover_gain > 0
+  bool leftoversOn() const;
   /// The tour strategy's cost of every selectable frontier (group 0 or 1).
   void tourCosts(std::vector<Frontier>& frontiers, const std::vector<int>& group, const ViewpointDistances& distances);
   /**

@@ -32,7 +32,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rviz_screenshot.test)
 
   # Whole-system rostests: explorations in the simulator, watched from the outside.
-  foreach(dep explorer_core explorer_msgs geometry_msgs roscpp std_msgs)
+  foreach(dep explorer_core explorer_msgs geometry_msgs nav_msgs roscpp std_msgs)
     find_package(${dep} REQUIRED)
     list(APPEND test_include_dirs ${${dep}_INCLUDE_DIRS})
     list(APPEND test_libraries ${${dep}_LIBRARIES})
@@ -42,7 +42,8 @@ if(CATKIN_ENABLE_TESTING)
   # The corpus's fast subset (maps/corpus, issue #10): worlds nobody tuned the stack to.
   foreach(test explore_maze annex_unreachable annex_start_at_wall annex_clutter annex_sensor_outages
                willow_clutter corpus_cave_small corpus_open_edge_small corpus_edge_wall_small
-               corpus_clutter_small corpus_doors_small corpus_coarse_small boxed_in start_in_wall annex_teleop annex_frozen_odometry)
+               corpus_clutter_small corpus_doors_small corpus_coarse_small boxed_in start_in_wall annex_teleop annex_frozen_odometry
+               noisy_odometry)
     add_rostest(test/${test}.test DEPENDENCIES ${PROJECT_NAME}_test_exploration)
   endforeach()
   target_include_directories(${PROJECT_NAME}_test_exploration SYSTEM PRIVATE ${test_include_dirs})

@@ -22,6 +22,9 @@
   <arg name="teleop_at" default="0" doc="[sim s] of exploration: the test node drives the robot from then ..."/>
   <arg name="teleop_duration" default="0" doc="[sim s] ... for this long (0: never)"/>
   <arg name="expect_controller_message" default="" doc="a /controller/status message must hold this"/>
+  <arg name="odom_noise" default="" doc="a YAML of odometry error over sim.yaml (explore_sim.launch's odom_noise)"/>
+  <arg name="scan_matching" default="" doc="true | false over mapping.yaml's; empty: mapping.yaml's"/>
+  <arg name="max_pose_error" default="0" doc="[m] bound on the RMS error of the pose estimate (0: not checked)"/>
   <arg name="results_dir" default="$(optenv ROS_HOME /tmp)/explorer_tests/$(arg name)"/>
 
   <include file="$(find explorer_bringup)/launch/explore_sim.launch">
@@ -34,6 +37,8 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="end_on_done" value="false"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
+    <arg name="odom_noise" value="$(arg odom_noise)"/>
+    <arg name="scan_matching" value="$(arg scan_matching)"/>
   </include>
 
   <test test-name="$(arg name)" pkg="explorer_bringup" type="explorer_bringup_test_exploration"
@@ -56,6 +61,7 @@
     <param name="expect_return" value="$(arg return_to_start)"/>
     <param name="min_sim_time" value="$(arg min_sim_time)"/>
     <param name="wall_timeout" value="$(eval arg('time_limit') - 20)"/>
+    <param name="max_pose_error" value="$(arg max_pose_error)"/>
     <param name="teleop_at" value="$(arg teleop_at)"/>
     <param name="teleop_duration" value="$(arg teleop_duration)"/>
     <param name="expect_controller_message" value="$(arg expect_controller_message)"/>

@@ -28,19 +28,27 @@
 //                      stack meanwhile), then resume and end as expected (0: no teleop)
 //   expect_controller_message  text that some /controller/status message must hold (a fault the
 //                      controller must have reported; empty: none asked)
+//   max_pose_error     [m] bound on the RMS distance between path.csv (where the stack believed the
+//                      robot was, tf map -> base_footprint) and the simulator's ground truth
+//                      (/base_pose_ground_truth, interpolated at each pose's stamp): the pose
+//                      estimate under odometry noise (0: not checked)
 #include <explorer_msgs/ControllerStatus.h>
 #include <explorer_msgs/ExplorationStatus.h>
 #include <explorer_msgs/FrontierArray.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/UInt32.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -50,6 +58,7 @@
 
 #include "explorer_core/inflation.h"
 #include "explorer_core/map_io.h"
+#include "explorer_core/results_io.h"
 
 namespace
 {
@@ -60,7 +69,47 @@ struct Watch
   explorer_msgs::ExplorationStatus done_msg;
   unsigned contacts{0};
   explorer_msgs::FrontierArray frontiers;
+  /// Ground truth (stamp [s], x, y), every kTruthEvery-th message, with max_pose_error only.
+  std::vector<std::array<double, 3>> truth;
+  unsigned truth_messages{0};
+  /// The stamp at which the exploration's elapsed time (path.csv's clock) was 0, from a status once
+  /// it has started (stamp and elapsed time are taken at the same instant); NaN until then.
+  double elapsed_origin{std::numeric_limits<double>::quiet_NaN()};
 };
+
+/// Simulator ground-truth messages (odom_rate 50 Hz) per sample kept: 5 Hz.
+constexpr unsigned kTruthEvery = 10;
+
+/// RMS and maximum distance between `path` (elapsed time since `origin`) and `truth` (stamp, x, y;
+/// time-ordered), linearly interpolated at each pose's stamp; poses outside the truth's span are
+/// skipped. False when no pose could be compared.
+bool poseError(const std::vector<explorer_core::TimedPose>& path, const std::vector<std::array<double, 3>>& truth,
+               double origin, double* rms, double* max_error, std::size_t* compared)
+{
+  double sum = 0.0;
+  *max_error = 0.0;
+  *compared = 0;
+  std::size_t j = 0;
+  for (const auto& p : path)
+  {
+    const double t = origin + p.time;
+    if (truth.size() < 2 || t < truth.front()[0] || t > truth.back()[0])
+      continue;
+    while (j + 2 < truth.size() && truth[j + 1][0] < t)
+      ++j;
+    const auto& a = truth[j];
+    const auto& b = truth[j + 1];
+    const double f = b[0] > a[0] ? (t - a[0]) / (b[0] - a[0]) : 0.0;
+    const double e = std::hypot(p.pose.x - (a[1] + f * (b[1] - a[1])), p.pose.y - (a[2] + f * (b[2] - a[2])));
+    sum += e * e;
+    *max_error = std::max(*max_error, e);
+    ++*compared;
+  }
+  if (*compared == 0)
+    return false;
+  *rms = std::sqrt(sum / static_cast<double>(*compared));
+  return true;
+}
 
 std::string param(const std::string& name, const std::string& fallback)
 {
@@ -136,6 +185,8 @@ protected:
     status_sub_ = nh.subscribe<explorer_msgs::ExplorationStatus>(
         "/explorer/status", 100,
         [this](const explorer_msgs::ExplorationStatus::ConstPtr& m) {
+          if (m->elapsed_time > 0.0)  // elapsed stays 0 before the start (waiting for the map)
+            w_.elapsed_origin = m->header.stamp.toSec() - m->elapsed_time;
           w_.statuses.push_back(*m);
           paused_during_teleop_ = paused_during_teleop_ || (teleopActive(m->header.stamp) &&
                                                             m->state == explorer_msgs::ExplorationStatus::PAUSED);
@@ -150,6 +201,12 @@ protected:
           "/controller/status", 100, [this](const explorer_msgs::ControllerStatus::ConstPtr& m) {
             if (m->message.find(expected_message_) != std::string::npos && controller_message_.empty())
               controller_message_ = m->message;
+          });
+    if (param("max_pose_error", 0.0) > 0.0)
+      truth_sub_ = nh.subscribe<nav_msgs::Odometry>(
+          "/base_pose_ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
+            if (w_.truth_messages++ % kTruthEvery == 0)
+              w_.truth.push_back({ m->header.stamp.toSec(), m->pose.pose.position.x, m->pose.pose.position.y });
           });
     teleop_at_ = param("teleop_at", 0.0);
     teleop_duration_ = param("teleop_duration", 0.0);
@@ -223,7 +280,7 @@ protected:
   }
 
   Watch w_;
-  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_, cmd_sub_, controller_sub_;
+  ros::Subscriber done_sub_, status_sub_, frontier_sub_, contact_sub_, cmd_sub_, controller_sub_, truth_sub_;
   std::string expected_message_, controller_message_;
   ros::Publisher teleop_pub_;
   double teleop_at_{0.0}, teleop_duration_{0.0};
@@ -359,6 +416,22 @@ TEST_F(ExplorationTest, ExploresAsExpected)
     ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << "path.csv's last line: " << last;
     EXPECT_LT(std::hypot(x - param("start_x", 0.0), y - param("start_y", 0.0)), 0.5)
         << "ended at (" << x << ", " << y << "), not back at the start";
+  }
+
+  const double max_pose_error = param("max_pose_error", 0.0);
+  if (max_pose_error > 0.0)
+  {
+    // The pose estimate (path.csv, tf map -> base_footprint) against the simulator's ground truth.
+    std::vector<explorer_core::TimedPose> path;
+    ASSERT_TRUE(explorer_core::readPathCsv(results + "/path.csv", path, error)) << error;
+    ASSERT_FALSE(std::isnan(w_.elapsed_origin)) << "no status since the exploration started";
+    double rms = 0.0, worst = 0.0;
+    std::size_t compared = 0;
+    ASSERT_TRUE(poseError(path, w_.truth, w_.elapsed_origin, &rms, &worst, &compared))
+        << path.size() << " poses in path.csv, " << w_.truth.size() << " ground-truth samples: none to compare";
+    std::printf("[exploration test] pose estimate against ground truth: RMS %.4f m, max %.4f m over %zu poses\n", rms,
+                worst, compared);
+    EXPECT_LE(rms, max_pose_error) << "RMS pose error over " << compared << " poses (max " << worst << " m)";
   }
 
   if (flag("expect_unreachable_frontier", false))

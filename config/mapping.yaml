@@ -42,9 +42,11 @@ match_min_score: 0.45          # mean hit probability of the returns needed to a
 match_min_points: 20           # fewer usable returns: integrated at the odometry prediction
 match_max_range: 0.0           # [m] returns beyond are not matched; 0: all below range_max
 match_unknown_probability: 0.1 # hit probability given to cells never observed
+match_translation_prior_weight: 3.0  # [1/m] motion prior of the search: scores x exp(-(3 d)^2 - (1 a)^2),
+match_rotation_prior_weight: 1.0     # [1/rad] d, a the offset from the prediction (keeps odometry along corridors)
 match_refine: true             # refine the search's pose on the bicubic-interpolated map (Ceres)
-match_refine_translation_weight: 0.1  # [1/m] pull of the refinement towards the search's pose
-match_refine_rotation_weight: 0.1     # [1/rad]
+match_refine_translation_weight: 1.0 # [1/m] pull of the refinement towards the predicted position
+match_refine_rotation_weight: 10.0   # [1/rad] and heading
 match_refine_max_iterations: 20
 motion_min_translation: 0.1    # [m] a scan is used only after this much motion ...
 motion_min_rotation: 0.1       # [rad] ... or this much rotation ...

@@ -50,8 +50,8 @@ private:
   double scale_;
 };
 
-// Pulls the pose towards where the search put it, which only matters along directions the scan
-// does not fix (a corridor).
+// Pulls the pose towards the prediction (odometry since the last match): along directions the scan
+// does not fix (a corridor) it keeps the odometry, elsewhere the map outweighs it.
 struct PriorCost
 {
   double x0, y0, yaw0, wt, wr;
@@ -68,7 +68,8 @@ struct PriorCost
 }  // namespace
 
 Refinement refineOnSmoothGrid(const SmoothGridView& g, const std::vector<std::pair<float, float>>& points,
-                              const explorer_core::Pose2D& start, double translation_weight, double rotation_weight,
+                              const explorer_core::Pose2D& start, const explorer_core::Pose2D& prior,
+                              double translation_weight, double rotation_weight,
                               int max_iterations)
 {
   Refinement out;
@@ -85,7 +86,8 @@ Refinement refineOnSmoothGrid(const SmoothGridView& g, const std::vector<std::pa
                                new OccupiedSpaceCost(g, interp, points), static_cast<int>(points.size())),
                            nullptr, pose);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorCost, 3, 3>(new PriorCost{
-                               start.x, start.y, start.yaw, translation_weight, rotation_weight}),
+                               prior.x, prior.y, start.yaw + explorer_core::normalizeAngle(prior.yaw - start.yaw),
+                               translation_weight, rotation_weight}),
                            nullptr, pose);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;

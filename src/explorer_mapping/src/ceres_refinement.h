@@ -30,12 +30,14 @@ struct Refinement
 
 /**
  * Minimises sum_i (w / sqrt(N) (1 - M(T p_i)))^2 + (translation_weight |t - t0|)^2 +
- * (rotation_weight (yaw - yaw0))^2 over T = (x, y, yaw) from `start`, where M is the bicubic
+ * (rotation_weight (yaw - yaw0))^2 over T = (x, y, yaw) from `start`, (t0, yaw0) = `prior` (the
+ * prediction, as Cartographer's CeresScanMatcher2D's target translation), where M is the bicubic
  * (Catmull-Rom) interpolation of the grid and p_i the returns in the sensor frame (Hess et al. 2016,
  * as Cartographer's CeresScanMatcher2D). Levenberg-Marquardt, dense QR, automatic derivatives.
  */
 Refinement refineOnSmoothGrid(const SmoothGridView& grid, const std::vector<std::pair<float, float>>& points,
-                              const explorer_core::Pose2D& start, double translation_weight, double rotation_weight,
+                              const explorer_core::Pose2D& start, const explorer_core::Pose2D& prior,
+                              double translation_weight, double rotation_weight,
                               int max_iterations);
 }  // namespace internal
 }  // namespace explorer_mapping

@@ -53,6 +53,10 @@ bool ScanMatcherParams::validate(std::string* why) const
     s << "match_max_range " << max_range << " must be >= 0 [m] (0: the scan's range_max)";
   else if (!std::isfinite(unknown_probability) || unknown_probability <= 0.0 || unknown_probability >= 1.0)
     s << "match_unknown_probability " << unknown_probability << " must be in (0, 1)";
+  else if (!std::isfinite(translation_prior_weight) || translation_prior_weight < 0.0)
+    s << "match_translation_prior_weight " << translation_prior_weight << " must be >= 0 [1/m]";
+  else if (!std::isfinite(rotation_prior_weight) || rotation_prior_weight < 0.0)
+    s << "match_rotation_prior_weight " << rotation_prior_weight << " must be >= 0 [1/rad]";
   else if (!std::isfinite(refine_translation_weight) || refine_translation_weight < 0.0)
     s << "match_refine_translation_weight " << refine_translation_weight << " must be >= 0";
   else if (!std::isfinite(refine_rotation_weight) || refine_rotation_weight < 0.0)
@@ -88,6 +92,15 @@ float CorrelativeScanMatcher::score(int level, const Candidate& c) const
   return sum / static_cast<float>(rotated_[static_cast<std::size_t>(c.angle)].size());
 }
 
+float CorrelativeScanMatcher::prior(int angle, int ox, int oy, int span) const
+{
+  auto nearest = [span](int o) { return o > 0 ? o : (o + span - 1 < 0 ? o + span - 1 : 0); };
+  const double dx = nearest(ox) * resolution_, dy = nearest(oy) * resolution_;
+  const double wt = params_.translation_prior_weight, wr = params_.rotation_prior_weight;
+  const double a = angles_[static_cast<std::size_t>(angle)];
+  return static_cast<float>(std::exp(-wt * wt * (dx * dx + dy * dy) - wr * wr * a * a));
+}
+
 void CorrelativeScanMatcher::search(int level, std::vector<Candidate>& candidates, Candidate& best, long long& scored)
 {
   const int centre = static_cast<int>(angles_.size() / 2);
@@ -100,6 +113,8 @@ void CorrelativeScanMatcher::search(int level, std::vector<Candidate>& candidate
   {
     if (c.score < best.score - kTie)
       break;  // sorted: every later bound is lower still
+    if (c.raw < params_.min_score)
+      continue;  // no pose under this one reaches min_score
     if (level == 0)
     {
       if (c.score > best.score + kTie || best.angle < 0 || cost(c) < cost(best))
@@ -112,10 +127,11 @@ void CorrelativeScanMatcher::search(int level, std::vector<Candidate>& candidate
     for (int dy = 0; dy <= half; dy += half)
       for (int dx = 0; dx <= half; dx += half)
       {
-        Candidate k{c.angle, c.ox + dx, c.oy + dy, 0.0f};
+        Candidate k{c.angle, c.ox + dx, c.oy + dy, 0.0f, 0.0f};
         if (k.ox > window_cells_ || k.oy > window_cells_)
           continue;
-        k.score = score(level - 1, k);
+        k.raw = score(level - 1, k);
+        k.score = k.raw * prior(k.angle, k.ox, k.oy, half);
         ++scored;
         children.push_back(k);
       }
@@ -182,6 +198,7 @@ MatchResult CorrelativeScanMatcher::match(const LogOddsMapper& map, const explor
   for (int k = -n_half; k <= n_half; ++k)
     angles_.push_back(n_half > 0 ? k * params_.angular_window / n_half : 0.0);
   window_cells_ = static_cast<int>(std::ceil(params_.linear_window / res - 1e-9));
+  resolution_ = res;
 
   // The box every return of every candidate can reach, plus the top/right reach of the coarsest table.
   const int levels = params_.levels;
@@ -251,21 +268,23 @@ MatchResult CorrelativeScanMatcher::match(const LogOddsMapper& map, const explor
     for (int oy = -window_cells_; oy <= window_cells_; oy += top)
       for (int ox = -window_cells_; ox <= window_cells_; ox += top)
       {
-        Candidate c{static_cast<int>(k), ox, oy, 0.0f};
-        c.score = score(levels - 1, c);
+        Candidate c{static_cast<int>(k), ox, oy, 0.0f, 0.0f};
+        c.raw = score(levels - 1, c);
+        c.score = c.raw * prior(c.angle, ox, oy, top);
         coarse.push_back(c);
       }
   r.candidates = static_cast<long long>(coarse.size());
-  Candidate best{-1, 0, 0, static_cast<float>(params_.min_score)};
+  // The best pose with the prior among those whose own score reaches min_score.
+  Candidate best{-1, 0, 0, 0.0f, 0.0f};
   search(levels - 1, coarse, best, r.candidates);
 
   if (best.angle < 0)
   {
-    r.score = score(0, Candidate{n_half, 0, 0, 0.0f});
+    r.score = score(0, Candidate{n_half, 0, 0, 0.0f, 0.0f});
     return r;
   }
   r.status = MatchStatus::kMatched;
-  r.score = best.score;
+  r.score = best.raw;
   r.pose.x = predicted.x + best.ox * res;
   r.pose.y = predicted.y + best.oy * res;
   r.pose.yaw = explorer_core::normalizeAngle(predicted.yaw + angles_[static_cast<std::size_t>(best.angle)]);
@@ -275,7 +294,7 @@ MatchResult CorrelativeScanMatcher::match(const LogOddsMapper& map, const explor
     const internal::SmoothGridView view{tables_[0].data(), stride_, bh, g.origin_x + box.min_x * res,
                                         g.origin_y + box.min_y * res, res};
     const internal::Refinement ref =
-        internal::refineOnSmoothGrid(view, points_, r.pose, params_.refine_translation_weight,
+        internal::refineOnSmoothGrid(view, points_, r.pose, predicted, params_.refine_translation_weight,
                                      params_.refine_rotation_weight, params_.refine_max_iterations);
     const double moved = std::hypot(ref.pose.x - r.pose.x, ref.pose.y - r.pose.y);
     const double turned = std::abs(explorer_core::normalizeAngle(ref.pose.yaw - r.pose.yaw));

@@ -369,6 +369,66 @@ TEST(MatchingMapper, CorrectsDriftingOdometry)
   EXPECT_GT(ate_odom, 0.3) << "the drift is too small to test anything";
 }
 
+// A corridor 2 m wide whose ends are beyond the lidar's range, mapped from poses all along it: a
+// scan fixes the pose across the corridor and in heading, never along it. There the search must
+// keep the prediction (odometry) rather than any of the nearly equal poses of its window.
+// Returns the largest distance along the corridor between the match and the prediction [m].
+double alongCorridor(const ScanMatcherParams& params, unsigned seed, double* worst_across)
+{
+  explorer_core::GridGeometry g;
+  g.resolution = 0.05;
+  g.width = 820;  // 41 m
+  g.height = 60;  // 3 m
+  explorer_core::OccupancyGrid w(g, explorer_core::kFree);
+  for (int cx = 0; cx < g.width; ++cx)
+    for (int cy : { 9, 10, 50, 51 })  // walls at y = 0.45..0.55 and 2.5..2.6
+      w.at(cx, cy) = explorer_core::kOccupied;
+  std::mt19937 rng(seed);
+  MapperParams mp;
+  mp.origin_x = -1.0;
+  mp.origin_y = -1.0;
+  mp.width = 43.0;
+  mp.height = 5.0;
+  LogOddsMapper m(mp);
+  for (double x = 1.0; x <= 40.0; x += 0.05)
+    m.integrate(Pose2D{x, 1.5, 0.0}, scanAt(w, Pose2D{x, 1.5, 0.0}, rng));
+  CorrelativeScanMatcher matcher(params);
+  std::uniform_real_distribution<double> ux(14.0, 26.0), along(-0.15, 0.15), across(-0.05, 0.05), turn(-0.03, 0.03);
+  double worst_along = 0.0;
+  *worst_across = 0.0;
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    const Pose2D truth{ux(rng), 1.5, 0.0};
+    const Pose2D predicted{truth.x + along(rng), truth.y + across(rng), turn(rng)};
+    const MatchResult r = matcher.match(m, predicted, scanAt(w, truth, rng));
+    EXPECT_EQ(r.status, MatchStatus::kMatched) << "seed " << seed << " trial " << trial;
+    worst_along = std::max(worst_along, std::abs(r.pose.x - predicted.x));
+    *worst_across = std::max(*worst_across, std::abs(r.pose.y - truth.y));
+  }
+  return worst_along;
+}
+
+TEST(CorrelativeScanMatcher, KeepsTheOdometryAlongACorridor)
+{
+  for (unsigned seed : { 1u, 2u })
+  {
+    double across = 0.0;
+    const double along = alongCorridor(ScanMatcherParams{}, seed, &across);
+    std::printf("corridor, seed %u: the match within %.3f m of the prediction along, %.3f m of the truth across\n", seed,
+                along, across);
+    EXPECT_LT(along, 0.051) << "seed " << seed;
+    EXPECT_LT(across, 0.03) << "seed " << seed;
+  }
+  // Without the motion prior the same scans slide along: the test can tell.
+  ScanMatcherParams flat;
+  flat.translation_prior_weight = flat.rotation_prior_weight = 0.0;
+  flat.refine_translation_weight = flat.refine_rotation_weight = 0.1;
+  double across = 0.0;
+  const double along = alongCorridor(flat, 1u, &across);
+  std::printf("corridor without the prior: within %.3f m of the prediction along\n", along);
+  EXPECT_GT(along, 0.051);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -19,17 +19,24 @@ struct ScanMatcherParams
   /// Heading step [rad]; 0: the step that moves the farthest return by one cell (Olson 2009).
   double angular_step{0.0};
   int levels{4};  ///< lookup tables of 1, 2, .., 2^(levels-1) cells; 1 = exhaustive search
-  /// A match is accepted when the mean hit probability of the returns reaches this (0..1).
+  /// A match is accepted when the mean hit probability of the returns reaches this (0..1); among
+  /// such poses the search takes the best with the motion prior below.
   double min_score{0.45};
   int min_points{20};        ///< fewer usable returns: no matching, the prediction is kept
   double max_range{0.0};     ///< returns beyond this are not matched [m]; 0: all below range_max
   /// Hit probability of a cell never observed (and of cells off the map); the floor of every cell.
   double unknown_probability{0.1};
+  /// Motion prior of the search: a candidate's score is multiplied by
+  /// exp(-(translation_prior_weight d)^2 - (rotation_prior_weight a)^2), d [m] and a [rad] its
+  /// offset from the prediction, so that where the scan does not fix the pose (along a corridor)
+  /// the odometry is kept. 0, 0: every pose of the window is equally likely.
+  double translation_prior_weight{3.0};  ///< [1/m]
+  double rotation_prior_weight{1.0};     ///< [1/rad]
 
   // Refinement of the search's best pose on the bicubic-interpolated map (Ceres).
   bool refine{true};                   ///< false: the lattice pose of the search is the result
-  double refine_translation_weight{0.1};  ///< pull towards the search's pose [1/m]
-  double refine_rotation_weight{0.1};     ///< [1/rad]
+  double refine_translation_weight{1.0};   ///< pull towards the predicted position [1/m]
+  double refine_rotation_weight{10.0};     ///< pull towards the predicted heading [1/rad]
   int refine_max_iterations{20};
 
   bool validate(std::string* why = nullptr) const;
@@ -47,6 +54,8 @@ void readParams(Get&& get, ScanMatcherParams& p)
   get("match_min_points", p.min_points);
   get("match_max_range", p.max_range);
   get("match_unknown_probability", p.unknown_probability);
+  get("match_translation_prior_weight", p.translation_prior_weight);
+  get("match_rotation_prior_weight", p.rotation_prior_weight);
   get("match_refine", p.refine);
   get("match_refine_translation_weight", p.refine_translation_weight);
   get("match_refine_rotation_weight", p.refine_rotation_weight);
@@ -56,7 +65,7 @@ void readParams(Get&& get, ScanMatcherParams& p)
 /// Outcome of one match. Expected failures are statuses, never exceptions.
 enum class MatchStatus
 {
-  kMatched,       ///< pose is the best pose of the search, score >= min_score
+  kMatched,       ///< pose is the best pose of the search (with the prior), its score >= min_score
   kLowScore,      ///< nothing in the window reached min_score; pose is the prediction
   kTooFewPoints,  ///< fewer than min_points usable returns (all NaN/inf, 0 beams, ...); pose is the prediction
   kInvalidInput,  ///< the scan fails checkScan() or the prediction is not finite; `why` says which
@@ -68,7 +77,7 @@ struct MatchResult
 {
   MatchStatus status{MatchStatus::kInvalidInput};
   explorer_core::Pose2D pose;  ///< sensor pose in the map frame [m, rad]
-  double score{0.0};           ///< mean hit probability of the returns at `pose` (0..1)
+  double score{0.0};           ///< mean hit probability of the returns at the lattice pose (0..1), no prior
   int points{0};               ///< returns used
   long long candidates{0};     ///< poses scored (all levels), for the benchmark and tests
   explorer_core::Pose2D lattice_pose;  ///< the search's best pose, before refinement
@@ -86,10 +95,14 @@ struct MatchResult
  * so a candidate's level-d score bounds the scores of the 4^d finer candidates it stands for, and a
  * branch is cut when its bound is no better than the best full-resolution score so far. The
  * search's result is the exact maximum of the exhaustive search on the (cell, angular step) lattice.
+ * Scores are weighted by a motion prior around the prediction (Olson's p(x | u); the Gaussian
+ * factor of Cartographer's RealTimeCorrelativeScanMatcher2D); a coarse candidate's bound takes the
+ * factor of the offset nearest the prediction in its block, so the search stays exact.
  * Then (refine) that pose is refined by nonlinear least squares on the bicubic interpolation of the
- * same probabilities (Ceres, as Cartographer's CeresScanMatcher2D), which removes the lattice's
- * quantisation: without it a drift slower than a cell per scan is never corrected, and the map is
- * painted along with it. A refinement that leaves the search's cell neighbourhood is discarded.
+ * same probabilities (Ceres, as Cartographer's CeresScanMatcher2D), with the pose pulled towards
+ * the prediction, which removes the lattice's quantisation: without it a drift slower than a cell
+ * per scan is never corrected, and the map is painted along with it. A refinement that leaves the
+ * search's cell neighbourhood is discarded.
  *
  * Tables are built only over the box the window can reach, from the mapper's current cells, on
  * each call. Not thread-safe (scratch buffers are reused).
@@ -113,10 +126,14 @@ private:
   {
     int angle;   // index into rotated_
     int ox, oy;  // translation [cells] relative to the prediction
-    float score;
+    float score;  // with the motion prior (a bound above level 0); the search's order
+    float raw;    // without it (a bound above level 0): a branch below min_score is cut
   };
 
   float score(int level, const Candidate& c) const;
+  /// The motion prior's factor for the offsets [ox, ox + span) x [oy, oy + span) at heading `angle`:
+  /// that of the offset nearest the prediction (an upper bound over the block).
+  float prior(int angle, int ox, int oy, int span) const;
   void search(int level, std::vector<Candidate>& candidates, Candidate& best, long long& scored);
 
   ScanMatcherParams params_;
@@ -129,6 +146,7 @@ private:
   std::vector<int16_t> region_;
   int stride_{0};
   int window_cells_{0};
+  double resolution_{0.05};
 };
 
 }  // namespace explorer_mapping

@@ -33,7 +33,9 @@ grazing_margin: 1.0         # [cells] over the last 1 cell / tan(a) of a beam th
 # Scan-to-map matching (docs/mapping.md, "Scan matching"): each scan is matched against the map
 # (correlative search, coarse to fine) before it is integrated, and map -> odom on /tf is the
 # correction. false: odometry alone and a static identity map -> odom, exactly as before.
-scan_matching: false
+# explore_sim.launch and scripted_mapping.launch turn it off when the simulator's odometry is
+# perfect (no odom_noise:=): there matching can only add error.
+scan_matching: true
 match_linear_window: 0.2       # [m] search +- this around the odometry prediction along x and y
 match_angular_window: 0.2      # [rad] and +- this around its heading
 match_angular_step: 0.0        # [rad] 0: the step that moves the farthest return by one cell

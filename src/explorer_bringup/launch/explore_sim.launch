@@ -16,8 +16,9 @@
   <arg name="y" default="8.0"/>
   <arg name="yaw" default="0.0"/>
   <arg name="rviz" default="false"/>
-  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
   <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's (true) with odom_noise, false with perfect odometry, where matching can only add error (docs/mapping.md)"/>
+  <arg name="scan_matching_used" value="$(eval scan_matching if scan_matching != '' else ('' if odom_noise != '' else 'false'))"/>
   <arg name="headless" default="true" doc="no windows at all (rviz:=true overrides)"/>
   <arg name="speed" default="5.0" doc="sim seconds per wall second (0: as fast as possible)"/>
   <arg name="strategy" default="" doc="frontier selection: nearest | farthest | combined | tour; empty: frontiers.yaml's"/>
@@ -64,7 +65,7 @@
     <arg name="contact_count" value="/sim/contact_count"/>
     <arg name="end_on_done" value="$(arg end_on_done)"/>
     <arg name="return_to_start" value="$(arg return_to_start)"/>
-    <arg name="scan_matching" value="$(arg scan_matching)"/>
+    <arg name="scan_matching" value="$(arg scan_matching_used)"/>
     <arg name="resume" value="$(arg resume)"/>
   </include>
 

@@ -6,8 +6,8 @@
          [map_to_odom:=true] [urdf:=false] [exit_at_end:=false]
      A bag with another robot's names, e.g. a Pioneer with a localizer running while it was recorded:
        scan_topic:=/base_scan base_frame:=base_link map_to_odom:=false
-     (map_to_odom:=false: the bag's own map -> odom is used instead of our identity one; use it too
-     for a bag recorded with an external SLAM). Only the scan, odom and tf topics are played. The map is
+     (map_to_odom:=false: the bag's own map -> odom is used instead of our scan matching's correction,
+     and matching is off; use it too for a bag recorded with an external SLAM). Only the scan, odom and tf topics are played. The map is
      saved with `rosservice call /mapping/save_map` (explorer_msgs/SaveMap). -->
 <launch>
   <arg name="bag" doc="the bag file to play"/>
@@ -19,7 +19,7 @@
   <arg name="map_frame" default="map"/>
   <arg name="odom_frame" default="odom"/>
   <arg name="base_frame" default="base_footprint" doc="the bag's robot base frame"/>
-  <arg name="map_to_odom" default="true" doc="false: the bag carries map -> odom (a localizer's)"/>
+  <arg name="map_to_odom" default="true" doc="false: the bag carries map -> odom (a localizer's); scan matching then stays off"/>
   <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching (true needs map_to_odom true); empty: mapping.yaml's"/>
   <arg name="urdf" default="false" doc="true: our URDF's frames (base_footprint -> laser) for a bag without them"/>
   <arg name="exit_at_end" default="false" doc="true: the launch ends when the bag has been played"/>
@@ -55,6 +55,8 @@
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="publish_map_to_odom" value="$(arg map_to_odom)"/>
     <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
+    <!-- The bag's map -> odom is the correction: our matching (mapping.yaml's default) stays off. -->
+    <param if="$(eval scan_matching == '' and not map_to_odom)" name="scan_matching" value="false"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
   </node>
 

@@ -12,7 +12,8 @@
   <arg name="results_dir" default="/tmp/explorer_results"/>
   <arg name="rviz" default="false"/>
   <arg name="odom_noise" default="" doc="a YAML of odometry error loaded over sim.yaml, e.g. config/sim_odom_kobuki.yaml; empty: perfect odometry"/>
-  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's"/>
+  <arg name="scan_matching" default="" doc="true | false overrides mapping.yaml's scan_matching; empty: mapping.yaml's (true) with odom_noise, false with perfect odometry"/>
+  <arg name="scan_matching_used" value="$(eval scan_matching if scan_matching != '' else ('' if odom_noise != '' else 'false'))"/>
   <arg name="drive_speed" default="" doc="[m/s] the driver's top speed, and the simulator's limit (the robot profile's 0.5 m/s is a software limit; the Kobuki's hardware limit is 0.7); empty: their defaults"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -42,7 +43,7 @@
     <rosparam command="load" file="$(arg config_dir)/turtlebot2_kobuki.yaml"/>
     <rosparam command="load" file="$(arg config_dir)/mapping.yaml"/>
     <param name="save_path" value="$(arg results_dir)/map"/>
-    <param if="$(eval scan_matching != '')" name="scan_matching" value="$(arg scan_matching)"/>
+    <param if="$(eval scan_matching_used != '')" name="scan_matching" value="$(arg scan_matching_used)"/>
   </node>
 
   <node pkg="explorer_sim" type="waypoint_driver.py" name="driver" output="screen">

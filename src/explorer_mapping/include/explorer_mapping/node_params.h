@@ -19,7 +19,7 @@ struct MappingNodeParams
   /// true: each scan is matched against the map before integration (MatchingMapper) and map -> odom
   /// is the correction, on /tf at map_to_odom_rate; false: odometry alone, map -> odom a static
   /// identity (needs publish_map_to_odom).
-  bool scan_matching{false};
+  bool scan_matching{true};
   double map_to_odom_rate{20.0};    ///< [Hz] of map -> odom on /tf with scan_matching
   /// [s] map -> odom is stamped this far ahead of now, as gmapping and amcl do, so that lookups at
   /// the latest odometry stamp find it; must cover one period of map_to_odom_rate.

@@ -3,6 +3,9 @@
 // then scans from other free poses are matched from a prediction off by up to 0.15 m and 0.15 rad.
 // Prints medians [us] of the whole match (search + refinement), the search alone, and their
 // difference per scan, and the share of matches within 0.05 m of the truth.
+// Then the whole per-scan work of the mapper with scan_matching (MatchingMapper::addScan: motion
+// filter, match, integration) for 720-beam scans into a fixed 4000 x 4000 map (200 m at 0.05 m)
+// holding the office, from the same kind of predictions: slam_scan_ms, the median [ms].
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +17,7 @@
 
 #include "explorer_core/map_io.h"
 #include "explorer_core/ray_casting.h"
+#include "explorer_mapping/matching_mapper.h"
 #include "explorer_mapping/scan_matcher.h"
 
 namespace
@@ -66,12 +70,15 @@ int main(int argc, char** argv)
     }
   };
   explorer_mapping::RangeScan scan;
-  scan.angle_min = -M_PI;
-  scan.angle_increment = 2.0 * M_PI / 360.0;
-  scan.angle_max = scan.angle_min + 359 * scan.angle_increment;
-  scan.range_min = 0.15;
-  scan.range_max = 12.0;
-  scan.ranges.resize(360);
+  auto setBeams = [&](int beams) {
+    scan.angle_min = -M_PI;
+    scan.angle_increment = 2.0 * M_PI / beams;
+    scan.angle_max = scan.angle_min + (beams - 1) * scan.angle_increment;
+    scan.range_min = 0.15;
+    scan.range_max = 12.0;
+    scan.ranges.resize(beams);
+  };
+  setBeams(360);
   auto scanAt = [&](const Pose2D& q) {
     for (std::size_t i = 0; i < scan.ranges.size(); ++i)
     {
@@ -116,5 +123,39 @@ int main(int argc, char** argv)
   std::printf("slam_match_refine_us=%.0f\n", full_us - search_us);
   std::printf("slam_match_within_5cm=%.3f\n", static_cast<double>(close) / trials);
   std::printf("slam_match_matched=%.3f\n", static_cast<double>(matched) / trials);
+
+  // The mapper's whole step, 720 beams, a 4000 x 4000 map with the office at its centre.
+  setBeams(720);
+  explorer_mapping::MapperParams big;
+  big.grow = false;
+  big.width = big.height = 4000 * big.resolution;
+  big.origin_x = 0.5 * (g.origin_x + g.origin_x + g.width * g.resolution) - 0.5 * big.width;
+  big.origin_y = 0.5 * (g.origin_y + g.origin_y + g.height * g.resolution) - 0.5 * big.height;
+  explorer_mapping::MatchingMapper mm(big, explorer_mapping::ScanMatcherParams{},
+                                      explorer_mapping::MotionFilterParams{});
+  double time = 0.0;
+  for (int k = 0; k < 300; ++k)
+  {
+    const Pose2D q = freePose();
+    scanAt(q);
+    mm.setCorrection(Pose2D{0.0, 0.0, 0.0});
+    mm.addScan(time += 1.0, q, scan);  // odometry exact: the map is built where the scans were taken
+  }
+  std::vector<double> ms_step;
+  int integrated = 0;
+  for (int t = 0; t < trials; ++t)
+  {
+    const Pose2D truth = freePose();
+    scanAt(truth);
+    // Odometry off by up to 0.15 m / 0.15 rad, the correction reset: the prediction is that far off.
+    const Pose2D odom{truth.x + off(rng), truth.y + off(rng), truth.yaw + off(rng)};
+    mm.setCorrection(Pose2D{0.0, 0.0, 0.0});
+    const auto t0 = Clock::now();
+    const auto u = mm.addScan(time += 1.0, odom, scan);
+    ms_step.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    integrated += u.outcome == explorer_mapping::ScanUpdate::Outcome::kIntegrated;
+  }
+  std::printf("slam_scan_ms=%.2f\n", median(ms_step));
+  std::printf("slam_scan_integrated=%.3f\n", static_cast<double>(integrated) / trials);
   return 0;
 }

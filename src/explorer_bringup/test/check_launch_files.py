@@ -143,7 +143,8 @@ def numeric_overrides(launch_file, config_keys):
 def _top_level_args(launch_file):
     import xml.etree.ElementTree as ET
     root = ET.parse(launch_file).getroot()
-    return {a.get('name') for a in root.findall('arg')}
+    # An <arg value=...> is computed inside the file, not one a user can set.
+    return {a.get('name') for a in root.findall('arg') if a.get('value') is None}
 
 
 class LaunchFiles(unittest.TestCase):

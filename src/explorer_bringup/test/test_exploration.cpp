@@ -202,7 +202,8 @@ protected:
             if (m->message.find(expected_message_) != std::string::npos && controller_message_.empty())
               controller_message_ = m->message;
           });
-    if (param("max_pose_error", 0.0) > 0.0)
+    max_pose_error_ = param("max_pose_error", 0.0);
+    if (max_pose_error_ > 0.0)
       truth_sub_ = nh.subscribe<nav_msgs::Odometry>(
           "/base_pose_ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
             if (w_.truth_messages++ % kTruthEvery == 0)
@@ -284,6 +285,7 @@ protected:
   std::string expected_message_, controller_message_;
   ros::Publisher teleop_pub_;
   double teleop_at_{0.0}, teleop_duration_{0.0};
+  double max_pose_error_{0.0};
   ros::Time teleop_start_;
   unsigned stack_cmds_during_teleop_{0};
   bool paused_during_teleop_{false};
@@ -418,8 +420,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
         << "ended at (" << x << ", " << y << "), not back at the start";
   }
 
-  const double max_pose_error = param("max_pose_error", 0.0);
-  if (max_pose_error > 0.0)
+  if (max_pose_error_ > 0.0)
   {
     // The pose estimate (path.csv, tf map -> base_footprint) against the simulator's ground truth.
     std::vector<explorer_core::TimedPose> path;
@@ -431,7 +432,7 @@ TEST_F(ExplorationTest, ExploresAsExpected)
         << path.size() << " poses in path.csv, " << w_.truth.size() << " ground-truth samples: none to compare";
     std::printf("[exploration test] pose estimate against ground truth: RMS %.4f m, max %.4f m over %zu poses\n", rms,
                 worst, compared);
-    EXPECT_LE(rms, max_pose_error) << "RMS pose error over " << compared << " poses (max " << worst << " m)";
+    EXPECT_LE(rms, max_pose_error_) << "RMS pose error over " << compared << " poses (max " << worst << " m)";
   }
 
   if (flag("expect_unreachable_frontier", false))

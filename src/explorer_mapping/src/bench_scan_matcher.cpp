@@ -129,8 +129,8 @@ int main(int argc, char** argv)
   explorer_mapping::MapperParams big;
   big.grow = false;
   big.width = big.height = 4000 * big.resolution;
-  big.origin_x = 0.5 * (g.origin_x + g.origin_x + g.width * g.resolution) - 0.5 * big.width;
-  big.origin_y = 0.5 * (g.origin_y + g.origin_y + g.height * g.resolution) - 0.5 * big.height;
+  big.origin_x = g.origin_x + 0.5 * (g.width * g.resolution - big.width);
+  big.origin_y = g.origin_y + 0.5 * (g.height * g.resolution - big.height);
   explorer_mapping::MatchingMapper mm(big, explorer_mapping::ScanMatcherParams{},
                                       explorer_mapping::MotionFilterParams{});
   double time = 0.0;
